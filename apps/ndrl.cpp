@@ -1,0 +1,188 @@
+// ndrl: the command-line program. Subcommands only parse their flags and dispatch.
+#include <mujoco/mujoco.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "ndrl/core/config.hpp"
+#include "ndrl/core/error.hpp"
+#include "ndrl/core/files.hpp"
+#include "ndrl/core/log.hpp"
+#include "ndrl/core/torch_runtime.hpp"
+#include "ndrl/envs/registry.hpp"
+#include "ndrl/envs/rollout.hpp"
+
+namespace {
+
+using namespace ndrl;
+
+// env options from trailing key=value arguments, e.g. fluid_density=1
+YAML::Node options_from(const std::vector<std::string>& assignments) {
+  Config config;
+  config.apply_overrides(assignments);
+  return config.root();
+}
+
+int cmd_envs() {
+  std::printf("%-26s %4s %4s %7s  %-12s %s\n", "name", "obs", "act", "dt_s", "masked", "description");
+  for (const auto& entry : envs::env_entries()) {
+    const auto env = envs::make_env(entry.name, 0);
+    const auto& spec = env->spec();
+    std::string masked = "-";
+    if (!spec.masked_dims.empty()) {
+      masked.clear();
+      for (int d : spec.masked_dims) masked += (masked.empty() ? "" : ",") + std::to_string(d);
+    }
+    std::printf("%-26s %4d %4d %7.3f  %-12s %s\n", spec.name.c_str(), spec.obs_dim, spec.act_dim, spec.dt_s,
+                masked.c_str(), entry.description.c_str());
+  }
+  std::printf("\nmasked: indices of the fully observed vector hidden by the POMDP mask\n");
+  return 0;
+}
+
+struct RolloutArgs {
+  std::string env = "all";
+  int episodes = 10;
+  std::uint64_t seed = 0;
+  std::string policy = "random";
+  std::string actions_csv;
+  std::string trajectory_csv;
+  std::vector<std::string> env_options;
+};
+
+int cmd_rollout(const RolloutArgs& args) {
+  const std::vector<std::string> names =
+      args.env == "all" ? envs::env_names() : std::vector<std::string>{args.env};
+  if (args.env == "all" && (!args.actions_csv.empty() || !args.trajectory_csv.empty() || !args.env_options.empty()))
+    throw BadInput("--actions, --trajectory and env options need one --env NAME, not 'all'");
+  const YAML::Node options = options_from(args.env_options);
+  std::printf("%-26s %8s %10s %10s %10s %10s\n", "env", "episodes", "mean_ret", "std_ret", "mean_len", "terminated");
+  for (const auto& name : names) {
+    auto env = envs::make_env(name, options, args.seed);
+    envs::RolloutOptions ro;
+    ro.episodes = args.episodes;
+    ro.seed = args.seed;
+    ro.policy = args.policy;
+    if (!args.actions_csv.empty()) {
+      ro.policy = "replay";
+      ro.actions = envs::read_action_csv(args.actions_csv, env->spec().act_dim);
+    }
+    std::unique_ptr<envs::TrajectoryRecorder> recorder;
+    if (!args.trajectory_csv.empty()) recorder = std::make_unique<envs::TrajectoryRecorder>(env->spec());
+    const auto episodes = envs::run_rollouts(*env, ro, recorder.get());
+    double sum = 0, sq = 0, len = 0;
+    int terminated = 0;
+    for (const auto& e : episodes) {
+      sum += e.episode_return;
+      sq += e.episode_return * e.episode_return;
+      len += e.length;
+      terminated += e.terminated ? 1 : 0;
+    }
+    const double n = static_cast<double>(episodes.size());
+    const double mean = sum / n;
+    const double std = std::sqrt(std::max(0.0, sq / n - mean * mean));
+    if (names.size() == 1) {
+      for (const auto& e : episodes)
+        std::printf("  episode %3d  return %12.4f  length %5d%s\n", e.episode, e.episode_return, e.length,
+                    e.terminated ? "  terminated" : (e.truncated ? "  truncated" : ""));
+    }
+    std::printf("%-26s %8d %10.3f %10.3f %10.1f %10d\n", name.c_str(), args.episodes, mean, std, len / n, terminated);
+    if (recorder) {
+      write_file_atomic(args.trajectory_csv, recorder->text());
+      std::printf("trajectory written to %s\n", args.trajectory_csv.c_str());
+    }
+  }
+  return 0;
+}
+
+int cmd_doctor(int threads) {
+  const BlasInfo blas = detect_blas();
+  auto env_or = [](const char* name) {
+    const char* v = std::getenv(name);
+    return std::string(v ? v : "<unset>");
+  };
+  std::printf("ndrl doctor\n");
+  std::printf("  LibTorch             %s (CPU kernels: %s)\n", torch_version().c_str(), torch_cpu_capability().c_str());
+  std::printf("  MuJoCo               %s\n", mj_versionString());
+  std::printf("  BLAS                 %s\n", blas.vendor.c_str());
+  std::printf("  BLAS library         %s\n", blas.library.c_str());
+  if (!blas.openblas_config.empty()) {
+    std::printf("  OpenBLAS config      %s\n", blas.openblas_config.c_str());
+    std::printf("  OpenBLAS kernels     %s\n", blas.openblas_core.c_str());
+  }
+  std::printf("  OPENBLAS_CORETYPE    %s\n", env_or("OPENBLAS_CORETYPE").c_str());
+  std::printf("  ATEN_CPU_CAPABILITY  %s\n", env_or("ATEN_CPU_CAPABILITY").c_str());
+  std::printf("  threads              %d intra-op (LibTorch reports %d)\n", threads, torch_threads());
+  std::printf("  assets               %s\n", data_path("assets/mjcf").c_str());
+  const double gflops = measure_matmul_gflops(512, 1.0);
+  std::printf("  matmul 512x512 fp32  %.1f GFLOP/s\n", gflops);
+  if (blas.is_reference) {
+    std::printf("\nERROR: the generic reference BLAS is live; matrix products run ~30x slower.\n"
+                "Install OpenBLAS: scripts/install-deps (or apt-get install libopenblas0-openmp).\n");
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ndrl: model-based RL with neural ODE and SDE transition models (Han et al., TMLR 2025)"};
+  app.require_subcommand(1);
+  std::string threads_setting = "auto";
+  std::string log_level = "info";
+  app.add_option("--threads", threads_setting, "LibTorch intra-op threads: auto (1 per process) or N")
+      ->capture_default_str();
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")->capture_default_str();
+
+  auto* envs_cmd = app.add_subcommand("envs", "List every environment with obs/action dims, dt and masked dims");
+
+  RolloutArgs rollout;
+  auto* rollout_cmd = app.add_subcommand(
+      "rollout", "Run episodes with a fixed policy and print returns and lengths (random policy on every env by default)");
+  rollout_cmd->add_option("--env", rollout.env, "Env name (see `ndrl envs`), or all")->capture_default_str();
+  rollout_cmd->add_option("--episodes", rollout.episodes, "Episodes per env")->capture_default_str()->check(CLI::PositiveNumber);
+  rollout_cmd->add_option("--seed", rollout.seed, "Seed of the env streams and the random policy")->capture_default_str();
+  rollout_cmd->add_option("--policy", rollout.policy, "random (uniform in the action bounds) or zero")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"random", "zero"}));
+  rollout_cmd->add_option("--actions", rollout.actions_csv,
+                          "Replay this action sequence in every episode (CSV: t,action_0,...; one row per step)");
+  rollout_cmd->add_option("--trajectory", rollout.trajectory_csv,
+                          "Write every step (episode,t,obs...,action...,reward,terminated,truncated) to this CSV");
+  rollout_cmd->add_option("options", rollout.env_options, "Env options key=value (e.g. fluid_density=1)");
+
+  auto* doctor_cmd = app.add_subcommand(
+      "doctor", "Report LibTorch, MuJoCo, the live BLAS, threads and a matmul GFLOP/s; exit 1 on the reference BLAS");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "ndrl: %s (see --help)\n", e.what());
+    return static_cast<int>(ExitCode::bad_input);
+  }
+
+  try {
+    init_logging(log_level);
+    const int threads = resolve_threads(threads_setting);
+    configure_runtime(threads);
+    if (*envs_cmd) return cmd_envs();
+    if (*rollout_cmd) return cmd_rollout(rollout);
+    if (*doctor_cmd) return cmd_doctor(threads);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "ndrl: %s\n", e.what());
+    return static_cast<int>(e.code());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ndrl: internal error: %s\n", e.what());
+    return static_cast<int>(ExitCode::failure);
+  }
+  return 0;
+}

@@ -1,0 +1,31 @@
+# Libraries, one way down: core <- envs <- (torch-facing) ndrl_torch.
+# The torch header is the build's cost driver (20-28 s per unit), so only ndrl_torch sees it,
+# through one precompiled header.
+
+add_library(ndrl_core STATIC
+  ndrl/core/config.cpp
+  ndrl/core/csv.cpp
+  ndrl/core/error.cpp
+  ndrl/core/files.cpp
+  ndrl/core/log.cpp
+  ndrl/core/rng.cpp
+  ndrl/core/run_dir.cpp)
+target_include_directories(ndrl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ndrl_core PUBLIC yaml-cpp spdlog::spdlog fmt::fmt Threads::Threads)
+target_compile_options(ndrl_core PRIVATE ${NDRL_WARNINGS})
+
+add_library(ndrl_envs STATIC
+  ndrl/envs/cartpole.cpp
+  ndrl/envs/env.cpp
+  ndrl/envs/mujoco_env.cpp
+  ndrl/envs/registry.cpp
+  ndrl/envs/rollout.cpp)
+target_link_libraries(ndrl_envs PUBLIC ndrl_core mujoco::mujoco)
+target_compile_options(ndrl_envs PRIVATE ${NDRL_WARNINGS})
+
+add_library(ndrl_torch STATIC
+  ndrl/core/torch_runtime.cpp
+  ndrl/envs/task_fns.cpp)
+target_link_libraries(ndrl_torch PUBLIC ndrl_envs ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
+target_compile_options(ndrl_torch PRIVATE ${NDRL_WARNINGS})
+target_precompile_headers(ndrl_torch PRIVATE <torch/torch.h>)

@@ -1,0 +1,63 @@
+#include "ndrl/core/csv.hpp"
+
+#include <charconv>
+#include <sstream>
+
+#include "ndrl/core/error.hpp"
+#include "ndrl/core/files.hpp"
+
+namespace ndrl {
+namespace {
+std::vector<std::string> split_line(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) {
+    const auto b = cell.find_first_not_of(" \t\r");
+    const auto e = cell.find_last_not_of(" \t\r");
+    cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+  }
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+}  // namespace
+
+CsvTable read_numeric_csv(const std::filesystem::path& path) {
+  std::istringstream in(read_file(path));
+  CsvTable table;
+  std::string line;
+  std::size_t line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    auto cells = split_line(line);
+    if (table.header.empty()) {
+      table.header = std::move(cells);
+      continue;
+    }
+    if (cells.size() != table.header.size())
+      throw BadInput(path.string() + ":" + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
+                     " values, the header has " + std::to_string(table.header.size()));
+    std::vector<double> row;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      double v = 0.0;
+      const auto& c = cells[i];
+      const auto r = std::from_chars(c.data(), c.data() + c.size(), v);
+      if (r.ec != std::errc() || r.ptr != c.data() + c.size())
+        throw BadInput(path.string() + ":" + std::to_string(line_no) + ": column '" + table.header[i] +
+                       "' = '" + c + "' is not a number");
+      row.push_back(v);
+    }
+    table.rows.push_back(std::move(row));
+  }
+  if (table.header.empty()) throw BadInput(path.string() + ": empty file, expected a header row");
+  return table;
+}
+
+std::string format_double(double value) {
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, r.ptr);
+}
+
+}  // namespace ndrl

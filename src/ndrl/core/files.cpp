@@ -1,0 +1,76 @@
+#include "ndrl/core/files.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "ndrl/core/error.hpp"
+
+namespace ndrl {
+namespace fs = std::filesystem;
+
+void write_file_atomic(const fs::path& path, std::string_view content) {
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error(ExitCode::failure, "cannot write '" + tmp.string() + "': " + std::strerror(errno));
+  std::size_t written = 0;
+  while (written < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const std::string reason = std::strerror(errno);
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw Error(ExitCode::failure, "cannot write '" + tmp.string() + "': " + reason);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    ::unlink(tmp.c_str());
+    throw Error(ExitCode::failure, "cannot flush '" + tmp.string() + "': " + std::strerror(errno));
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw Error(ExitCode::failure, "cannot rename '" + tmp.string() + "' to '" + path.string() + "': " + reason);
+  }
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw BadInput("file '" + path.string() + "' cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+fs::path executable_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::current_path() : exe.parent_path();
+}
+
+fs::path data_path(const std::string& relative) {
+  std::vector<fs::path> roots;
+  if (const char* env = std::getenv("NDRL_DATA_DIR"); env && *env) roots.emplace_back(env);
+  const fs::path exe = executable_dir();
+  roots.push_back(exe / ".." / "share" / "ndrl");
+  roots.push_back(exe / ".." / ".." / "share" / "ndrl");
+  for (const auto& root : roots) {
+    const fs::path candidate = root / relative;
+    if (fs::exists(candidate)) return fs::weakly_canonical(candidate);
+  }
+  std::string tried;
+  for (const auto& root : roots) tried += (tried.empty() ? "" : ", ") + (root / relative).string();
+  throw Error(ExitCode::failure, "ndrl data '" + relative + "' not found (tried " + tried +
+                                     "); set NDRL_DATA_DIR to the folder holding assets/");
+}
+
+}  // namespace ndrl

@@ -1,0 +1,24 @@
+// File helpers: every file the program writes goes through write_file_atomic, so a crash
+// leaves either the old content or the new one, never a torn file.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace ndrl {
+
+// Writes to "<path>.tmp-<pid>", flushes it to disk, then renames it over `path`.
+void write_file_atomic(const std::filesystem::path& path, std::string_view content);
+
+// The whole file; BadInput naming the path if it cannot be read.
+std::string read_file(const std::filesystem::path& path);
+
+// Directory of the running executable (from /proc/self/exe).
+std::filesystem::path executable_dir();
+
+// A data directory shipped with ndrl (e.g. "assets/mjcf"), found at run time: $NDRL_DATA_DIR,
+// then <exe>/../share/ndrl, <exe>/../../share/ndrl (build tree layouts). Throws if absent.
+std::filesystem::path data_path(const std::string& relative);
+
+}  // namespace ndrl

@@ -1,0 +1,26 @@
+// A run directory: the resolved config, logs, metrics and checkpoints of one run.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace ndrl {
+
+class RunDir {
+ public:
+  // Creates `path` (and checkpoints/) and writes config.yaml, or reopens a directory that
+  // holds the very same resolved config (a resume). A directory holding another config is
+  // refused with BadInput, naming the first differing line, so two runs never mix.
+  static RunDir open(const std::filesystem::path& path, const std::string& resolved_config_yaml);
+
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path file(const std::string& name) const { return path_ / name; }
+  std::filesystem::path checkpoints() const { return path_ / "checkpoints"; }
+  bool resumed() const { return resumed_; }
+
+ private:
+  std::filesystem::path path_;
+  bool resumed_ = false;
+};
+
+}  // namespace ndrl

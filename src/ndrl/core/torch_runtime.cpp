@@ -1,0 +1,96 @@
+#include "ndrl/core/torch_runtime.hpp"
+
+#include <ATen/Version.h>
+#include <dlfcn.h>
+#include <malloc.h>
+#include <torch/torch.h>
+#include <torch/version.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+
+#include "ndrl/core/error.hpp"
+
+namespace ndrl {
+
+int resolve_threads(const std::string& setting) {
+  if (setting == "auto") return 1;
+  char* end = nullptr;
+  const long value = std::strtol(setting.c_str(), &end, 10);
+  if (setting.empty() || *end != '\0' || value < 1 || value > 1024)
+    throw_bad_value("threads", setting, "must be auto or an integer in [1, 1024]");
+  return static_cast<int>(value);
+}
+
+void configure_runtime(int threads) {
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 128 << 20);
+  torch::set_num_threads(threads);
+  static bool interop_set = false;  // LibTorch allows setting inter-op threads only once
+  if (!interop_set) {
+    torch::set_num_interop_threads(1);
+    interop_set = true;
+  }
+}
+
+BlasInfo detect_blas() {
+  BlasInfo info;
+  void* sgemm = dlsym(RTLD_DEFAULT, "sgemm_");
+  Dl_info where{};
+  if (sgemm && dladdr(sgemm, &where) && where.dli_fname) {
+    std::error_code ec;
+    const auto real = std::filesystem::canonical(where.dli_fname, ec);
+    info.library = ec ? where.dli_fname : real.string();
+  } else {
+    info.library = "<no sgemm_ symbol loaded>";
+  }
+  using StringFn = char* (*)();
+  if (auto config = reinterpret_cast<StringFn>(dlsym(RTLD_DEFAULT, "openblas_get_config"))) {
+    info.vendor = "OpenBLAS";
+    info.openblas_config = config();
+    if (auto core = reinterpret_cast<StringFn>(dlsym(RTLD_DEFAULT, "openblas_get_corename")))
+      info.openblas_core = core();
+  } else if (dlsym(RTLD_DEFAULT, "mkl_get_max_threads")) {
+    info.vendor = "MKL";
+  } else if (info.library.find("/blas/libblas.so") != std::string::npos) {
+    info.vendor = "reference (netlib)";
+    info.is_reference = true;
+  } else {
+    info.vendor = "unknown";
+  }
+  return info;
+}
+
+double measure_matmul_gflops(int n, double seconds) {
+  torch::NoGradGuard no_grad;
+  const auto a = torch::randn({n, n});
+  const auto b = torch::randn({n, n});
+  auto c = torch::empty({n, n});
+  torch::mm_out(c, a, b);  // warm-up
+  const auto start = std::chrono::steady_clock::now();
+  long reps = 0;
+  double elapsed = 0.0;
+  do {
+    torch::mm_out(c, a, b);
+    ++reps;
+    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  } while (elapsed < seconds);
+  return 2.0 * n * n * static_cast<double>(n) * static_cast<double>(reps) / elapsed / 1e9;
+}
+
+std::string torch_version() { return TORCH_VERSION; }
+
+std::string torch_cpu_capability() {
+  // LibTorch does not export its capability query; its build summary names the kernels in use.
+  const std::string config = at::show_config();
+  const std::string key = "CPU capability usage: ";
+  const auto at = config.find(key);
+  if (at == std::string::npos) return "unknown";
+  const auto end = config.find('\n', at);
+  return config.substr(at + key.size(), end - at - key.size());
+}
+
+int torch_threads() { return torch::get_num_threads(); }
+
+}  // namespace ndrl

@@ -1,0 +1,83 @@
+#include "ndrl/envs/task_fns.hpp"
+
+#include <torch/torch.h>
+
+#include "ndrl/core/config.hpp"
+#include "ndrl/envs/cartpole.hpp"
+
+namespace ndrl::envs {
+
+void TaskOptions::validate(const std::string& prefix) const {
+  require_one_of(join_field(prefix, "reward_feature"), reward_feature, {"faithful", "corrected"});
+  require_one_of(join_field(prefix, "pomdp_termination"), pomdp_termination, {"never", "observable"});
+}
+
+TaskFns::TaskFns(EnvSpec spec, TaskOptions options) : spec_(std::move(spec)), options_(std::move(options)) {
+  options_.validate("task");
+  if (spec_.family == "swimmer") {
+    ctrl_cost_weight_ = 1e-4;
+    vx_full_index_ = 5;
+  } else if (spec_.family == "hopper") {
+    ctrl_cost_weight_ = 1e-3;
+    healthy_reward_ = 1.0;
+    vx_full_index_ = 6;
+  } else if (spec_.family == "walker2d") {
+    ctrl_cost_weight_ = 1e-3;
+    healthy_reward_ = 1.0;
+    vx_full_index_ = 9;
+  } else if (spec_.family != "cartpole") {
+    throw Error(ExitCode::failure, "no task functions for env family '" + spec_.family + "'");
+  }
+}
+
+at::Tensor TaskFns::feature(const at::Tensor& obs, int full_index) const {
+  const int i = spec_.obs_index_of(full_index);
+  return i < 0 ? at::Tensor() : obs.select(-1, i);
+}
+
+at::Tensor TaskFns::reward(const at::Tensor& obs, const at::Tensor& act, const at::Tensor& next_obs) const {
+  if (spec_.family == "cartpole") return torch::ones(next_obs.sizes().slice(0, next_obs.dim() - 1), next_obs.options());
+  torch::Tensor forward;  // [...]
+  const at::Tensor x0 = feature(obs, 0);
+  if (options_.reward_feature == "faithful") {
+    forward = (next_obs.select(-1, 0) - obs.select(-1, 0)) / spec_.dt_s;
+  } else if (x0.defined()) {
+    forward = (feature(next_obs, 0) - x0) / spec_.dt_s;
+  } else {
+    forward = 0.5 * (feature(obs, vx_full_index_) + feature(next_obs, vx_full_index_));
+  }
+  return forward + healthy_reward_ - ctrl_cost_weight_ * act.square().sum(-1);
+}
+
+at::Tensor TaskFns::terminated(const at::Tensor& next_obs) const {
+  const auto batch = next_obs.sizes().slice(0, next_obs.dim() - 1);
+  if (spec_.family == "cartpole") {
+    const auto x = next_obs.select(-1, 0);
+    const auto theta = next_obs.select(-1, 2);
+    const double xt = CartPoleConstants::x_threshold, tt = CartPoleConstants::theta_threshold_rad;
+    return (x < -xt) | (x > xt) | (theta < -tt) | (theta > tt);
+  }
+  auto none = torch::zeros(batch, next_obs.options().dtype(torch::kBool));
+  if (!spec_.can_terminate) return none;
+  if (!spec_.masked_dims.empty() && options_.pomdp_termination == "never") return none;
+
+  auto healthy = torch::isfinite(next_obs).all(-1);
+  const at::Tensor z = feature(next_obs, 1);
+  const at::Tensor angle = feature(next_obs, 2);
+  if (spec_.family == "hopper") {
+    // Every observed entry from full index 2 on (angles and velocities) inside (-100, 100).
+    std::vector<int64_t> rest;
+    for (int i = 0; i < spec_.obs_dim; ++i)
+      if (spec_.full_obs_index[static_cast<std::size_t>(i)] >= 2) rest.push_back(i);
+    if (!rest.empty())
+      healthy = healthy & (next_obs.index_select(-1, torch::tensor(rest, torch::kLong)).abs() < 100.0).all(-1);
+    if (z.defined()) healthy = healthy & (z > 0.7);
+    if (angle.defined()) healthy = healthy & (angle > -0.2) & (angle < 0.2);
+  } else {  // walker2d
+    if (z.defined()) healthy = healthy & (z > 0.8) & (z < 2.0);
+    if (angle.defined()) healthy = healthy & (angle > -1.0) & (angle < 1.0);
+  }
+  return ~healthy;
+}
+
+}  // namespace ndrl::envs

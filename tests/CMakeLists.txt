@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Two binaries: tests that need no LibTorch start in milliseconds; the torch-facing ones pay
+# LibTorch's ~1 s start-up once per test process, so they stay in a binary of their own.
+add_executable(ndrl_unit_tests
+  core/config_test.cpp
+  core/error_test.cpp
+  core/files_test.cpp
+  core/rng_test.cpp
+  envs/cartpole_test.cpp
+  envs/mujoco_env_test.cpp
+  envs/registry_test.cpp)
+target_link_libraries(ndrl_unit_tests PRIVATE ndrl_envs GTest::gtest_main)
+add_dependencies(ndrl_unit_tests ndrl_data)
+gtest_discover_tests(ndrl_unit_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(ndrl_torch_tests
+  envs/task_fns_test.cpp)
+target_link_libraries(ndrl_torch_tests PRIVATE ndrl_torch GTest::gtest_main)
+target_precompile_headers(ndrl_torch_tests REUSE_FROM ndrl_torch)
+add_dependencies(ndrl_torch_tests ndrl_data)
+gtest_discover_tests(ndrl_torch_tests DISCOVERY_TIMEOUT 120)
+
+# Command-line behaviour, run against the real binary.
+add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_test.sh $<TARGET_FILE:ndrl>)
+set_tests_properties(cli.bad_input PROPERTIES LABELS "e2e")

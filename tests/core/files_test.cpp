@@ -1,0 +1,60 @@
+#include "ndrl/core/files.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "ndrl/core/error.hpp"
+#include "ndrl/core/run_dir.hpp"
+
+namespace ndrl {
+namespace fs = std::filesystem;
+
+class TempDir : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("ndrl-test-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+using AtomicWrite = TempDir;
+using RunDirTest = TempDir;
+
+TEST_F(AtomicWrite, ReplacesContentAndLeavesNoTemporaries) {
+  const fs::path file = dir_ / "sub" / "metrics.csv";
+  write_file_atomic(file, "a,b\n1,2\n");
+  write_file_atomic(file, "a,b\n3,4\n");
+  EXPECT_EQ(read_file(file), "a,b\n3,4\n");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(file.parent_path())) ++entries;
+  EXPECT_EQ(entries, 1);
+}
+
+TEST_F(AtomicWrite, UnreadableFileIsBadInput) { EXPECT_THROW(read_file(dir_ / "missing"), BadInput); }
+
+TEST_F(RunDirTest, SameConfigResumesAndOtherConfigIsRefused) {
+  const RunDir first = RunDir::open(dir_ / "run", "seed: 1\n");
+  EXPECT_FALSE(first.resumed());
+  EXPECT_TRUE(fs::is_directory(first.checkpoints()));
+  EXPECT_EQ(read_file(first.file("config.yaml")), "seed: 1\n");
+  const RunDir again = RunDir::open(dir_ / "run", "seed: 1\n");
+  EXPECT_TRUE(again.resumed());
+  try {
+    RunDir::open(dir_ / "run", "seed: 2\n");
+    FAIL() << "a different config must be refused";
+  } catch (const BadInput& e) {
+    EXPECT_NE(std::string(e.what()).find("'seed: 1' there, 'seed: 2' here"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_file(first.file("config.yaml")), "seed: 1\n");  // nothing overwritten
+}
+
+TEST(DataPath, FindsShippedAssetsFromTheExecutable) {
+  EXPECT_TRUE(fs::is_directory(data_path("assets/mjcf")));
+  EXPECT_THROW(data_path("assets/does-not-exist"), Error);
+}
+
+}  // namespace ndrl
