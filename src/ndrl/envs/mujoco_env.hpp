@@ -88,6 +88,7 @@ class MujocoEnv final : public Env {
   std::vector<double> init_qpos_, init_qvel_;
   int steps_ = 0;
   int noise_joint_ = -1;  // swimmer: the joint whose stiffness is the process noise
+  const mjModel_* nominal_ = nullptr;  // the shared, unmodified model (noise-free field values)
 };
 
 // Registered names: "<task>[-no-pos|-no-vel]" with task swimmer-stiff, hopper-gauss-wind,
