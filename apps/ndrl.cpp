@@ -145,7 +145,7 @@ int main(int argc, char** argv) {
   auto* rollout_cmd = app.add_subcommand(
       "rollout", "Run episodes with a fixed policy and print returns and lengths (random policy on every env by default)");
   rollout_cmd->add_option("--env", rollout.env, "Env name (see `ndrl envs`), or all")->capture_default_str();
-  rollout_cmd->add_option("--episodes", rollout.episodes, "Episodes per env")->capture_default_str()->check(CLI::PositiveNumber);
+  rollout_cmd->add_option("--episodes", rollout.episodes, "Episodes per env")->capture_default_str();
   rollout_cmd->add_option("--seed", rollout.seed, "Seed of the env streams and the random policy")->capture_default_str();
   rollout_cmd->add_option("--policy", rollout.policy, "random (uniform in the action bounds) or zero")
       ->capture_default_str()

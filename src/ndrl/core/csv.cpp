@@ -60,4 +60,10 @@ std::string format_double(double value) {
   return std::string(buffer, r.ptr);
 }
 
+std::string format_float(float value) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, r.ptr);
+}
+
 }  // namespace ndrl

@@ -17,5 +17,7 @@ CsvTable read_numeric_csv(const std::filesystem::path& path);
 
 // Formats a double so that it reads back exactly (shortest round-trip form).
 std::string format_double(double value);
+// The same for float32 values (shortest text that reads back to the same float).
+std::string format_float(float value);
 
 }  // namespace ndrl
