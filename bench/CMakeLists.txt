@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(bench_envs env_bench.cpp)
 target_link_libraries(bench_envs PRIVATE ndrl_envs benchmark::benchmark)
 add_dependencies(bench_envs ndrl_data)
+
+add_executable(bench_torch torch_bench.cpp)
+target_link_libraries(bench_torch PRIVATE ndrl_torch benchmark::benchmark)
+target_precompile_headers(bench_torch REUSE_FROM ndrl_torch)
