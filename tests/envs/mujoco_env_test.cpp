@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include "ndrl/core/error.hpp"
@@ -299,6 +302,8 @@ TEST(MujocoTermination, WalkerRulesAreStrictOnZAndAngleWithNoStateRange) {
   q[2] = -0.999;
   EXPECT_TRUE(healthy_with(q, v0));
   EXPECT_TRUE(healthy_with(q0, std::vector<double>(9, 500.0)));  // no state-range test
+  const auto full = env->full_observation();  // observed velocities clipped to +-10
+  EXPECT_EQ(std::vector<double>(full.begin() + 9, full.end()), std::vector<double>(9, 10.0));
 
   q = q0;
   q[2] = 1.3;
@@ -340,8 +345,11 @@ TEST(MujocoTermination, SwimmerNeverTerminatesAndTruncatesAtExactly1000Steps) {
     ASSERT_EQ(env->elapsed_steps(), t);
   }
   // A state the hopper or walker rules would reject is healthy for the swimmer.
-  env->set_state({0, 0, 3.0, 1.5, -1.5}, {200, 0, 0, 0, 0});
+  env->set_state({0, 0, 3.0, 1.5, -1.5}, {0, 0, 0, 0, 0});
   EXPECT_TRUE(env->healthy());
+  env->set_state({0, 0, 0, 0, 0}, {0, 0, 0, 25.0, -30.0});  // the swimmer clips nothing
+  EXPECT_EQ(env->full_observation()[8], 25.0);
+  EXPECT_EQ(env->full_observation()[9], -30.0);
   EXPECT_FALSE(env->step({0, 0}).terminated);
   env->reset();
   EXPECT_EQ(env->elapsed_steps(), 0);
@@ -378,19 +386,30 @@ TEST(MujocoReset, StateIsInitPlusUniformNoiseWithinTheScale) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     auto env = make(c.name, "", 17);
-    double max_dev = 0.0;
+    // Extremes of the deviations from init: [0] qpos, [1] qvel.
+    double lowest[2] = {0.0, 0.0}, highest[2] = {0.0, 0.0};
     for (int episode = 0; episode < 20; ++episode) {
       const Obs obs = env->reset();
       const auto q = qpos_of(*env), v = qvel_of(*env);
       for (std::size_t i = 0; i < q.size(); ++i) {
-        EXPECT_LE(std::fabs(q[i] - c.init_qpos[i]), c.c) << "qpos " << i;
-        max_dev = std::max(max_dev, std::fabs(q[i] - c.init_qpos[i]));
+        const double dev = q[i] - c.init_qpos[i];
+        EXPECT_LE(std::fabs(dev), c.c) << "qpos " << i;
+        lowest[0] = std::min(lowest[0], dev);
+        highest[0] = std::max(highest[0], dev);
       }
-      for (std::size_t i = 0; i < v.size(); ++i) EXPECT_LE(std::fabs(v[i]), c.c) << "qvel " << i;
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        EXPECT_LE(std::fabs(v[i]), c.c) << "qvel " << i;
+        lowest[1] = std::min(lowest[1], v[i]);
+        highest[1] = std::max(highest[1], v[i]);
+      }
       EXPECT_EQ(obs[1], static_cast<float>(q[1]));
       EXPECT_EQ(env->elapsed_steps(), 0);
     }
-    EXPECT_GT(max_dev, 0.8 * c.c);  // the noise fills its range, not a smaller one
+    // U(-c, c) fills both sides of its range (100+ draws a side: each bound is reached within 10%).
+    for (int g = 0; g < 2; ++g) {
+      EXPECT_LT(lowest[g], -0.9 * c.c) << (g ? "qvel" : "qpos");
+      EXPECT_GT(highest[g], 0.9 * c.c) << (g ? "qvel" : "qpos");
+    }
     auto exact = make(c.name, "reset_noise_scale: 0");
     exact->reset();
     EXPECT_EQ(qpos_of(*exact), c.init_qpos);
@@ -469,6 +488,25 @@ TEST(MujocoDeterminism, ProcessNoiseComesFromTheEnvsOwnStream) {
   EXPECT_EQ(ea.obs.front(), eb.obs.front());
   EXPECT_FALSE(bit_identical(ea, eb));
   EXPECT_TRUE(bit_identical(run(*a2, std::nullopt, 100), ea));
+}
+
+TEST(MujocoSimulator, AnUnstableStateIsResetByMujocoAndItsWarningLeavesNoFileBehind) {
+  namespace fs = std::filesystem;
+  const fs::path before = fs::current_path();
+  const fs::path dir = fs::temp_directory_path() / ("ndrl_mujoco_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  fs::current_path(dir);
+  auto env = make("swimmer-stiff");
+  env->reset();
+  env->set_state({0, 0, 0, 0, 0}, {1e12, 0, 0, 0, 0});  // beyond MuJoCo's bound on velocities
+  env->step({0, 0});
+  const bool warned = env->data()->warning[mjWARN_BADQVEL].number > 0;
+  const bool log_file = fs::exists(dir / "MUJOCO_LOG.TXT");
+  fs::current_path(before);
+  fs::remove_all(dir);
+  EXPECT_TRUE(warned);
+  EXPECT_FALSE(log_file);
+  EXPECT_LT(std::fabs(env->data()->qvel[0]), 1e3);  // reset by MuJoCo, then stepped from rest
 }
 
 TEST(MujocoOptions, BadValuesAreBadInputNamingTheField) {

@@ -9,6 +9,7 @@
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/files.hpp"
+#include "ndrl/core/log.hpp"
 
 namespace ndrl::envs {
 namespace {
@@ -61,6 +62,10 @@ const TaskFacts& facts(MujocoTask task) {
   throw Error(ExitCode::failure, "unknown MuJoCo task");
 }
 
+// MuJoCo's warnings (e.g. an unstable simulation it resets) go to our log, instead of to
+// stdout and a MUJOCO_LOG.TXT in whatever directory the program runs in.
+void log_mujoco_warning(const char* message) { logger()->warn("MuJoCo: {}", message); }
+
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
 };
@@ -73,6 +78,7 @@ const mjModel& base_model(MujocoTask task) {
   const std::lock_guard<std::mutex> lock(mutex);
   auto& slot = cache[static_cast<std::size_t>(task)];
   if (!slot) {
+    if (!mju_user_warning) mju_user_warning = log_mujoco_warning;
     const std::string path = mjcf_path(task);
     std::array<char, 1000> error{};
     mjModel* model = mj_loadXML(path.c_str(), nullptr, error.data(), static_cast<int>(error.size()));
