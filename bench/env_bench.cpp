@@ -7,6 +7,7 @@
 // same streams, so both compute the same trajectory; main() checks that before timing.
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <map>
@@ -169,6 +170,7 @@ bool same_trajectory(const std::string& name) {
 // Keeps each benchmark's items/s (the median when repetitions are asked for).
 class RateReporter : public benchmark::ConsoleReporter {
  public:
+  RateReporter() : ConsoleReporter(::isatty(STDOUT_FILENO) ? OO_Defaults : OO_Tabular) {}
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& run : runs) {
       const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
