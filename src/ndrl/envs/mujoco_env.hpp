@@ -26,8 +26,9 @@ struct MujocoParams {
   // every frame. 0 turns the noise off.
   double noise_std = 0.0;
   // Fluid density set in the model: hopper 0 as in the authors' code (the wind then has no
-  // effect; 1.0 gives the stochastic hopper the paper describes), walker2d 1.0 (set at every
-  // step as the code does), swimmer 4000 (its swimming medium, from the MJCF).
+  // effect; 1.0 gives the stochastic hopper the paper describes), walker2d 1.0 (the code sets
+  // it at every step and never changes it, so the env sets it once, when built), swimmer 4000
+  // (its swimming medium, as in the MJCF).
   double fluid_density = 0.0;
   double reset_noise_scale = 0.0;
   int frame_skip = 4;
