@@ -5,6 +5,10 @@
 // Both loops replay one fixed script: the same random actions, and resets where the env's
 // episodes ended. The plain-MuJoCo loop also draws the same noise and reset values from the
 // same streams, so both compute the same trajectory; main() checks that before timing.
+//
+// On a shared machine, interleave the two so that load changes hit both alike:
+//   bench_envs --benchmark_repetitions=10 --benchmark_enable_random_interleaving=true \
+//              --benchmark_min_time=0.2 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 #include <unistd.h>
