@@ -8,6 +8,7 @@ add_library(ndrl_core STATIC
   ndrl/core/error.cpp
   ndrl/core/files.cpp
   ndrl/core/log.cpp
+  ndrl/core/metrics.cpp
   ndrl/core/rng.cpp
   ndrl/core/run_dir.cpp)
 target_include_directories(ndrl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -23,9 +24,13 @@ add_library(ndrl_envs STATIC
 target_link_libraries(ndrl_envs PUBLIC ndrl_core mujoco::mujoco)
 target_compile_options(ndrl_envs PRIVATE ${NDRL_WARNINGS})
 
+# Every torch-facing folder: new files join by being there (CONFIGURE_DEPENDS re-globs).
+file(GLOB NDRL_TORCH_SOURCES CONFIGURE_DEPENDS
+  ndrl/nn/*.cpp ndrl/dynamics/*.cpp ndrl/train/*.cpp ndrl/agents/*.cpp ndrl/experiments/*.cpp)
 add_library(ndrl_torch STATIC
   ndrl/core/torch_runtime.cpp
-  ndrl/envs/task_fns.cpp)
+  ndrl/envs/task_fns.cpp
+  ${NDRL_TORCH_SOURCES})
 target_link_libraries(ndrl_torch PUBLIC ndrl_envs ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 target_compile_options(ndrl_torch PRIVATE ${NDRL_WARNINGS})
 target_precompile_headers(ndrl_torch PRIVATE <torch/torch.h>)

@@ -1,0 +1,33 @@
+// Long-format metrics (step,phase,metric,value), kept in memory and written atomically.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ndrl {
+
+class MetricsLog {
+ public:
+  struct Row {
+    std::int64_t step;
+    std::string phase, metric;
+    double value;
+  };
+  void add(std::int64_t step, const std::string& phase, const std::string& metric, double value) {
+    rows_.push_back({step, phase, metric, value});
+  }
+  const std::vector<Row>& rows() const { return rows_; }
+  // The last value of (phase, metric), or NaN.
+  double last(const std::string& phase, const std::string& metric) const;
+  // Rewrites the whole file (temp + rename).
+  void write(const std::filesystem::path& path) const;
+  // Loads rows written by write() (for resuming a run).
+  static MetricsLog read(const std::filesystem::path& path);
+
+ private:
+  std::vector<Row> rows_;
+};
+
+}  // namespace ndrl

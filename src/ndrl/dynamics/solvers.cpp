@@ -1,0 +1,63 @@
+#include "ndrl/dynamics/solvers.hpp"
+
+#include <torch/torch.h>
+
+#include <cmath>
+
+#include "ndrl/core/config.hpp"
+
+namespace ndrl::dynamics {
+
+Solver parse_solver(const std::string& name, const std::string& field) {
+  require_one_of(field, name, {"euler", "rk4", "rk4_38"});
+  if (name == "rk4") return Solver::rk4;
+  if (name == "rk4_38") return Solver::rk4_38;
+  return Solver::euler;
+}
+
+const char* solver_name(Solver s) {
+  switch (s) {
+    case Solver::euler: return "euler";
+    case Solver::rk4: return "rk4";
+    case Solver::rk4_38: return "rk4_38";
+  }
+  return "?";
+}
+
+at::Tensor ode_step(Solver solver, const VectorField& f, const at::Tensor& y, double h) {
+  switch (solver) {
+    case Solver::euler: return y + h * f(y);
+    case Solver::rk4: {
+      const auto k1 = f(y);
+      const auto k2 = f(y + (h / 2) * k1);
+      const auto k3 = f(y + (h / 2) * k2);
+      const auto k4 = f(y + h * k3);
+      return y + (h / 6) * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    case Solver::rk4_38: {
+      const auto k1 = f(y);
+      const auto k2 = f(y + (h / 3) * k1);
+      const auto k3 = f(y + h * (k2 - k1 / 3));
+      const auto k4 = f(y + h * (k1 - k2 + k3));
+      return y + (h / 8) * (k1 + 3 * (k2 + k3) + k4);
+    }
+  }
+  return y;
+}
+
+at::Tensor ode_integrate(Solver solver, const VectorField& f, const at::Tensor& y, double dt, int substeps) {
+  const double h = dt / substeps;
+  at::Tensor out = y;
+  for (int i = 0; i < substeps; ++i) out = ode_step(solver, f, out, h);
+  return out;
+}
+
+at::Tensor euler_maruyama_step(const VectorField& drift, const VectorField& diffusion, const at::Tensor& y, double h,
+                               const at::Tensor& eps) {
+  auto out = y + h * drift(y);
+  if (!eps.defined()) return out;
+  const auto dw = std::sqrt(h) * (eps.dim() == y.dim() ? eps : eps.unsqueeze(-1));
+  return out + diffusion(y) * dw;
+}
+
+}  // namespace ndrl::dynamics

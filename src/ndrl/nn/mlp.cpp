@@ -1,0 +1,81 @@
+#include "ndrl/nn/mlp.hpp"
+
+#include <torch/torch.h>
+
+#include "ndrl/core/config.hpp"
+
+namespace ndrl::nn {
+
+Activation parse_activation(const std::string& name, const std::string& field) {
+  require_one_of(field, name, {"none", "relu", "leaky_relu", "tanh", "silu"});
+  if (name == "relu") return Activation::relu;
+  if (name == "leaky_relu") return Activation::leaky_relu;
+  if (name == "tanh") return Activation::tanh;
+  if (name == "silu") return Activation::silu;
+  return Activation::none;
+}
+
+const char* activation_name(Activation a) {
+  switch (a) {
+    case Activation::none: return "none";
+    case Activation::relu: return "relu";
+    case Activation::leaky_relu: return "leaky_relu";
+    case Activation::tanh: return "tanh";
+    case Activation::silu: return "silu";
+  }
+  return "?";
+}
+
+MlpSpec MlpSpec::uniform(int in, int out, int width, int n_hidden, Activation act, Activation out_act) {
+  MlpSpec s;
+  s.in = in;
+  s.out = out;
+  s.hidden.assign(static_cast<std::size_t>(n_hidden), width);
+  s.activation = act;
+  s.output_activation = out_act;
+  return s;
+}
+
+torch::Tensor activate(torch::Tensor x, Activation a) {
+  const bool in_place = !(torch::GradMode::is_enabled() && x.requires_grad());
+  switch (a) {
+    case Activation::none: return x;
+    case Activation::relu: return in_place ? x.relu_() : torch::relu(x);
+    case Activation::leaky_relu: return in_place ? torch::leaky_relu_(x, 0.2) : torch::leaky_relu(x, 0.2);
+    case Activation::tanh: return in_place ? x.tanh_() : torch::tanh(x);
+    case Activation::silu: return in_place ? torch::silu_(x) : torch::silu(x);
+  }
+  return x;
+}
+
+MlpImpl::MlpImpl(MlpSpec spec) : spec_(std::move(spec)) {
+  int fan_in = spec_.in;
+  for (std::size_t i = 0; i <= spec_.hidden.size(); ++i) {
+    const int width = i < spec_.hidden.size() ? spec_.hidden[i] : spec_.out;
+    layers_.push_back(register_module("linear" + std::to_string(i), torch::nn::Linear(fan_in, width)));
+    if (spec_.layer_norm && i < spec_.hidden.size())
+      norms_.push_back(register_module("norm" + std::to_string(i),
+                                       torch::nn::LayerNorm(torch::nn::LayerNormOptions({width}))));
+    fan_in = width;
+  }
+}
+
+torch::Tensor MlpImpl::forward(torch::Tensor x) {
+  const std::size_t n_hidden = spec_.hidden.size();
+  for (std::size_t i = 0; i < n_hidden; ++i) {
+    x = layers_[i]->forward(x);
+    if (spec_.layer_norm) x = norms_[i]->forward(x);
+    x = activate(x, spec_.activation);
+  }
+  x = layers_[n_hidden]->forward(x);
+  return activate(x, spec_.output_activation);
+}
+
+std::int64_t count_parameters(const torch::nn::Module& module) {
+  std::int64_t n = 0;
+  for (const auto& p : module.parameters())
+    if (p.requires_grad()) n += p.numel();
+  return n;
+}
+
+}  // namespace ndrl::nn

@@ -1,0 +1,54 @@
+// Multi-layer perceptrons for every network of the paper: drift, diffusion, critic, inverse
+// model, SAC actor and critics, ensemble members (batched separately in dynamics/).
+#pragma once
+
+#include <torch/nn/module.h>
+#include <torch/nn/modules/linear.h>
+#include <torch/nn/modules/normalization.h>
+#include <torch/nn/pimpl.h>
+
+#include <string>
+#include <vector>
+
+namespace ndrl::nn {
+
+enum class Activation { none, relu, leaky_relu, tanh, silu };
+// "none", "relu", "leaky_relu" (slope 0.2, the paper's), "tanh", "silu" (= swish).
+Activation parse_activation(const std::string& name, const std::string& field);
+const char* activation_name(Activation a);
+
+struct MlpSpec {
+  int in = 0;
+  int out = 0;
+  std::vector<int> hidden;  // widths of the hidden layers
+  Activation activation = Activation::leaky_relu;
+  bool layer_norm = false;  // LayerNorm after each hidden Linear, before the activation
+  Activation output_activation = Activation::none;
+
+  // The authors' MLP(in, out, width, n_hidden, tanh_out): n_hidden layers of `width`.
+  static MlpSpec uniform(int in, int out, int width, int n_hidden, Activation act,
+                         Activation out_act = Activation::none);
+};
+
+// Applies an activation; in place when no gradient is being recorded for x (planning,
+// evaluation), out of place otherwise.
+torch::Tensor activate(torch::Tensor x, Activation a);
+
+class MlpImpl : public torch::nn::Module {
+ public:
+  explicit MlpImpl(MlpSpec spec);
+  torch::Tensor forward(torch::Tensor x);
+  const MlpSpec& spec() const { return spec_; }
+  std::vector<torch::nn::Linear>& layers() { return layers_; }
+
+ private:
+  MlpSpec spec_;
+  std::vector<torch::nn::Linear> layers_;
+  std::vector<torch::nn::LayerNorm> norms_;
+};
+TORCH_MODULE(Mlp);
+
+// Number of trainable parameters of a module.
+std::int64_t count_parameters(const torch::nn::Module& module);
+
+}  // namespace ndrl::nn

@@ -1,0 +1,91 @@
+#include "ndrl/train/fit.hpp"
+
+#include <torch/torch.h>
+
+#include <cmath>
+
+#include "ndrl/core/config.hpp"
+#include "ndrl/core/error.hpp"
+#include "ndrl/train/early_stopper.hpp"
+
+namespace ndrl::train {
+
+void FitConfig::validate(const std::string& prefix) const {
+  require(batch >= 1, join_field(prefix, "batch"), batch, "must be >= 1");
+  require(max_epochs >= 1, join_field(prefix, "max_epochs"), max_epochs, "must be >= 1");
+  require(val_every >= 1, join_field(prefix, "val_every"), val_every, "must be >= 1");
+}
+
+namespace {
+double mean_loss(const LossFn& loss, const WindowSet& data, int batch) {
+  torch::NoGradGuard no_grad;
+  double sum = 0.0;
+  int n = 0;
+  for (std::int64_t b = 0; b < data.size(); b += batch) {
+    sum += loss(data.slice(b, std::min<std::int64_t>(b + batch, data.size())), false).loss.item<double>();
+    ++n;
+  }
+  return n ? sum / n : std::nan("");
+}
+}  // namespace
+
+FitReport fit_windows(torch::nn::Module& model, torch::optim::Optimizer& optimizer, const LossFn& loss,
+                      const WindowSet& train, const WindowSet& val, const FitConfig& config, int patience,
+                      at::Generator& gen, MetricsLog* metrics, const std::string& phase, std::int64_t step_offset) {
+  config.validate("fit");
+  FitReport report;
+  report.stop_reason = "max_epochs";
+  EarlyStopper stopper(patience);
+  std::vector<at::Tensor> best_weights;
+  for (int epoch = 0; epoch < config.max_epochs; ++epoch) {
+    const auto order = torch::randperm(train.size(), gen, torch::kLong);
+    double train_sum = 0.0;
+    int batches = 0;
+    for (std::int64_t b = 0; b < train.size(); b += config.batch) {
+      const auto rows = order.slice(0, b, std::min<std::int64_t>(b + config.batch, train.size()));
+      const BatchLoss l = loss(train.index(rows), true);
+      if (!std::isfinite(l.logged))
+        throw Error(ExitCode::failure, phase + ": loss is " + std::to_string(l.logged) + " at model epoch " +
+                                           std::to_string(epoch) + ", batch " + std::to_string(batches));
+      optimizer.zero_grad();
+      l.loss.backward();
+      optimizer.step();
+      train_sum += l.logged;
+      ++batches;
+      ++report.updates;
+    }
+    report.epochs = epoch + 1;
+    report.last_train = train_sum / std::max(batches, 1);
+    if (metrics) metrics->add(step_offset + epoch, phase, "train_loss", report.last_train);
+    if ((epoch + 1) % config.val_every != 0 && epoch + 1 != config.max_epochs) continue;
+    if (val.size() == 0) continue;
+    report.last_val = mean_loss(loss, val, config.batch);
+    if (metrics) metrics->add(step_offset + epoch, phase, "val_loss", report.last_val);
+    const bool stop = stopper.update(report.last_val);
+    if (config.restore_best && stopper.improved()) {
+      best_weights.clear();
+      for (const auto& p : model.parameters()) best_weights.push_back(p.detach().clone());
+    }
+    if (config.early_stopping && stop) {
+      report.stop_reason = "patience";
+      break;
+    }
+  }
+  report.best_val = stopper.best();
+  if (config.restore_best && !best_weights.empty()) {
+    torch::NoGradGuard no_grad;
+    auto params = model.parameters();
+    for (std::size_t i = 0; i < params.size(); ++i) params[i].copy_(best_weights[i]);
+  }
+  return report;
+}
+
+LossFn rollout_mse_loss(dynamics::TransitionModel& model) {
+  return [&model](const WindowSet& batch, bool) {
+    const auto predicted = model.rollout(batch.obs.select(1, 0), batch.actions, batch.length(), c10::nullopt);
+    const auto loss = torch::mse_loss(predicted, batch.obs);
+    return BatchLoss{loss, loss.item<double>()};
+  };
+}
+
+}  // namespace ndrl::train
