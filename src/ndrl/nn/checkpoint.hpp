@@ -1,0 +1,34 @@
+// Checkpoints: named modules, optimizers and tensors in one file, written atomically and read
+// back exactly (same bits). A missing, truncated or mismatched file is BadInput naming it.
+#pragma once
+
+#include <ATen/core/Tensor.h>
+#include <torch/nn/module.h>
+#include <torch/optim/optimizer.h>
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+
+namespace ndrl::nn {
+
+class Checkpoint {
+ public:
+  // Registers what to save and restore; the objects must outlive save()/load().
+  void add(const std::string& name, torch::nn::Module& module);
+  void add(const std::string& name, torch::optim::Optimizer& optimizer);
+  void add(const std::string& name, at::Tensor& tensor);
+
+  void save(const std::filesystem::path& path) const;
+  void load(const std::filesystem::path& path);
+  std::string to_bytes() const;
+  void from_bytes(const std::string& bytes, const std::string& source = "<memory>");
+
+ private:
+  std::map<std::string, torch::nn::Module*> modules_;
+  std::map<std::string, torch::optim::Optimizer*> optimizers_;
+  std::map<std::string, at::Tensor*> tensors_;
+};
+
+}  // namespace ndrl::nn

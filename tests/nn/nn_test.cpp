@@ -1,0 +1,152 @@
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <cmath>
+
+#include "ndrl/core/error.hpp"
+#include "ndrl/nn/checkpoint.hpp"
+#include "ndrl/nn/init.hpp"
+#include "ndrl/nn/mlp.hpp"
+#include "ndrl/nn/normalizer.hpp"
+#include "ndrl/nn/squashed_gaussian.hpp"
+
+namespace ndrl::nn {
+
+TEST(Mlp, StructureAndParameterCountMatchTheAuthorsMlp) {
+  // MLP(5, 4, 100, 4): 5 -> 100 -> 100 -> 100 -> 100 -> 4 (the CartPole drift).
+  Mlp mlp(MlpSpec::uniform(5, 4, 100, 4, Activation::leaky_relu));
+  EXPECT_EQ(mlp->layers().size(), 5u);
+  EXPECT_EQ(count_parameters(*mlp), 5 * 100 + 100 + 3 * (100 * 100 + 100) + 100 * 4 + 4);
+  EXPECT_EQ(mlp->forward(torch::zeros({7, 5})).sizes(), (std::vector<std::int64_t>{7, 4}));
+}
+
+TEST(Mlp, ForwardEqualsTheLayersWrittenOut) {
+  MlpSpec spec = MlpSpec::uniform(3, 2, 8, 2, Activation::leaky_relu, Activation::tanh);
+  spec.layer_norm = true;
+  Mlp mlp(spec);
+  auto gen = make_generator(1);
+  init_default(*mlp, gen);
+  const auto x = torch::randn({4, 3});
+  auto h = x;
+  for (int i = 0; i < 2; ++i) {
+    const auto& l = mlp->layers()[static_cast<std::size_t>(i)];
+    h = torch::leaky_relu(torch::layer_norm(torch::linear(h, l->weight, l->bias), {8}), 0.2);
+  }
+  const auto& out = mlp->layers()[2];
+  const auto expected = torch::tanh(torch::linear(h, out->weight, out->bias));
+  EXPECT_TRUE(torch::allclose(mlp->forward(x), expected, 1e-6, 1e-6));
+  // The in-place path (no gradient recorded) gives the same values.
+  torch::NoGradGuard no_grad;
+  EXPECT_TRUE(torch::allclose(mlp->forward(x), expected, 1e-6, 1e-6));
+}
+
+TEST(Init, DefaultIsUniformWithinOneOverSqrtFanIn) {
+  Mlp mlp(MlpSpec::uniform(400, 10, 300, 1, Activation::relu));
+  auto gen = make_generator(2);
+  init_default(*mlp, gen);
+  const auto& w = mlp->layers()[0]->weight;  // fan_in 400: U(-0.05, 0.05), variance 0.05^2 / 3
+  EXPECT_LE(w.abs().max().item<double>(), 0.05);
+  EXPECT_NEAR(w.var().item<double>(), 0.0025 / 3, 0.0025 / 3 * 0.02);
+  auto gen_again = make_generator(2);
+  Mlp same(MlpSpec::uniform(400, 10, 300, 1, Activation::relu));
+  init_default(*same, gen_again);
+  EXPECT_TRUE(torch::equal(same->layers()[0]->weight, w));  // seeded: reproducible
+}
+
+TEST(Init, XavierBoundsAndZeroBias) {
+  Mlp mlp(MlpSpec::uniform(12, 3, 256, 2, Activation::relu));
+  auto gen = make_generator(3);
+  init_xavier(*mlp, gen);
+  const double bound = std::sqrt(6.0 / (12 + 256));
+  EXPECT_LE(mlp->layers()[0]->weight.abs().max().item<double>(), bound);
+  EXPECT_GT(mlp->layers()[0]->weight.abs().max().item<double>(), 0.9 * bound);
+  EXPECT_EQ(mlp->layers()[0]->bias.abs().sum().item<double>(), 0.0);
+}
+
+TEST(RunningNormalizer, WelfordEqualsTwoPassPopulationStatistics) {
+  RunningNormalizer norm(3);
+  const auto data = torch::randn({500, 3}) * torch::tensor({1.0f, 10.0f, 0.01f}) + 5.0f;
+  for (int i = 0; i < 500; ++i) norm.push(data[i].contiguous().data_ptr<float>());
+  EXPECT_EQ(norm.count(), 500);
+  EXPECT_TRUE(torch::allclose(norm.mean(), data.to(torch::kDouble).mean(0).to(torch::kFloat), 1e-5, 1e-6));
+  EXPECT_TRUE(torch::allclose(norm.std(), data.to(torch::kDouble).std(0, /*unbiased=*/false).to(torch::kFloat), 1e-5, 1e-7));
+}
+
+TEST(RunningNormalizer, FirstSampleSetsTheMeanWithZeroStd) {
+  RunningNormalizer norm(2);
+  norm.push(std::vector<float>{3.0f, -1.0f});
+  EXPECT_TRUE(torch::equal(norm.mean(), torch::tensor({3.0f, -1.0f})));
+  EXPECT_TRUE(torch::equal(norm.std(), torch::zeros({2})));
+  norm.push(std::vector<float>{5.0f, -1.0f});
+  EXPECT_TRUE(torch::allclose(norm.std(), torch::tensor({1.0f, 0.0f})));  // population std of {3, 5}
+}
+
+TEST(Standardizer, FitUsesTheRequestedDenominator) {
+  const auto rows = torch::tensor({{1.0f, 10.0f}, {3.0f, 30.0f}});  // obs dim 1, action dim 1
+  const auto unbiased = Standardizer::fit(rows, 1, true);
+  EXPECT_FLOAT_EQ(unbiased.obs_std.item<float>(), std::sqrt(2.0f));
+  EXPECT_FLOAT_EQ(unbiased.act_mean.item<float>(), 20.0f);
+  EXPECT_FLOAT_EQ(Standardizer::fit(rows, 1, false).obs_std.item<float>(), 1.0f);
+  const auto x = torch::tensor({{7.0f}});
+  EXPECT_TRUE(torch::allclose(unbiased.obs_from_model(unbiased.obs_to_model(x)), x));
+}
+
+TEST(SquashedGaussian, LogProbEqualsTheChangeOfVariablesFormula) {
+  auto gen = make_generator(5);
+  const auto mean = torch::tensor({{0.3f, -1.2f}});
+  const auto log_std = torch::tensor({{-0.5f, 0.2f}});
+  auto gen_copy = make_generator(5);
+  const auto s = squashed_gaussian_sample(mean, log_std, gen, 1.0, 0.0);
+  const auto eps = at::normal(0.0, 1.0, {1, 2}, gen_copy, mean.options());
+  double expected = 0.0;
+  for (int j = 0; j < 2; ++j) {
+    const double mu = mean[0][j].item<double>(), sd = std::exp(log_std[0][j].item<double>());
+    const double u = mu + sd * eps[0][j].item<double>();
+    expected += -0.5 * ((u - mu) / sd) * ((u - mu) / sd) - std::log(sd) - 0.5 * std::log(2 * M_PI) -
+                std::log(1 - std::tanh(u) * std::tanh(u) + 1e-6);
+    EXPECT_NEAR(s.action[0][j].item<double>(), std::tanh(u), 1e-6);
+    EXPECT_NEAR(s.mean_action[0][j].item<double>(), std::tanh(mu), 1e-6);
+  }
+  EXPECT_NEAR(s.log_prob.item<double>(), expected, 1e-4);
+  EXPECT_EQ(s.log_prob.sizes(), (std::vector<std::int64_t>{1, 1}));
+}
+
+TEST(Checkpoint, RoundTripsModulesOptimizersAndTensorsBitForBit) {
+  Mlp a(MlpSpec::uniform(3, 2, 16, 2, Activation::tanh));
+  torch::optim::Adam opt_a(a->parameters(), torch::optim::AdamOptions(1e-3));
+  const auto x = torch::randn({5, 3});
+  for (int i = 0; i < 3; ++i) {
+    opt_a.zero_grad();
+    a->forward(x).square().mean().backward();
+    opt_a.step();
+  }
+  at::Tensor extra = torch::randn({4});
+  Checkpoint save;
+  save.add("net", *a);
+  save.add("opt", opt_a);
+  save.add("extra", extra);
+  const std::string bytes = save.to_bytes();
+
+  Mlp b(MlpSpec::uniform(3, 2, 16, 2, Activation::tanh));
+  torch::optim::Adam opt_b(b->parameters(), torch::optim::AdamOptions(1e-3));
+  at::Tensor extra_b;
+  Checkpoint load;
+  load.add("net", *b);
+  load.add("opt", opt_b);
+  load.add("extra", extra_b);
+  load.from_bytes(bytes);
+  EXPECT_TRUE(torch::equal(a->forward(x), b->forward(x)));
+  EXPECT_TRUE(torch::equal(extra, extra_b));
+  // Same optimizer moments: one more identical step keeps the two networks identical.
+  opt_a.zero_grad();
+  a->forward(x).square().mean().backward();
+  opt_a.step();
+  opt_b.zero_grad();
+  b->forward(x).square().mean().backward();
+  opt_b.step();
+  EXPECT_TRUE(torch::equal(a->forward(x), b->forward(x)));
+
+  EXPECT_THROW(load.from_bytes(bytes.substr(0, bytes.size() / 2), "half.pt"), BadInput);
+}
+
+}  // namespace ndrl::nn
