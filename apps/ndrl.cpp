@@ -15,6 +15,7 @@
 #include "ndrl/core/torch_runtime.hpp"
 #include "ndrl/envs/registry.hpp"
 #include "ndrl/envs/rollout.hpp"
+#include "ndrl/experiments/fit_model.hpp"
 
 namespace {
 
@@ -128,6 +129,31 @@ int cmd_doctor(int threads) {
   return 0;
 }
 
+struct FitModelArgs {
+  std::string env = "stoch-cartpole";
+  std::string model = "ode";
+  int steps = 0;
+  std::uint64_t seed = 0;
+  std::string out;
+  std::vector<std::string> overrides;
+};
+
+int cmd_fit_model(const FitModelArgs& args) {
+  Config config;
+  config.apply_override("env=" + args.env);
+  config.apply_override("model=" + args.model);
+  config.apply_override("seed=" + std::to_string(args.seed));
+  if (args.steps > 0) config.apply_override("max_updates=" + std::to_string(args.steps));
+  config.apply_overrides(args.overrides);
+  const auto resolved = experiments::resolve_fit_model_config(config.root());
+  const std::string out =
+      args.out.empty() ? "runs/fit-" + resolved.model + "-" + resolved.env + "-" + std::to_string(resolved.seed) : args.out;
+  experiments::run_fit_model(resolved, out);
+  std::printf("trained %s model on %s: %s/metrics.csv, %s/checkpoints/model.pt\n", resolved.model.c_str(),
+              resolved.env.c_str(), out.c_str(), out.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -156,6 +182,32 @@ int main(int argc, char** argv) {
                           "Write every step (episode,t,obs...,action...,reward,terminated,truncated) to this CSV");
   rollout_cmd->add_option("options", rollout.env_options, "Env options key=value (e.g. fluid_density=1)");
 
+  FitModelArgs fit;
+  auto* fit_cmd = app.add_subcommand(
+      "fit-model",
+      "Collect random-policy data from an env and train a transition model as the paper does (CartPole: "
+      "its windows and schedule; MuJoCo: the warm-up and first model round); writes metrics.csv and a checkpoint");
+  fit_cmd->add_option("--env", fit.env, "Env name (see `ndrl envs`)")->capture_default_str();
+  fit_cmd->add_option("--model", fit.model, "ode or sde")->capture_default_str();
+  fit_cmd->add_option("--steps", fit.steps, "Cap every training phase at N updates (default: the paper's budget)");
+  fit_cmd->add_option("--seed", fit.seed, "Seed of data, initialisation and training")->capture_default_str();
+  fit_cmd->add_option("--out", fit.out, "Run directory (default runs/fit-<model>-<env>-<seed>)");
+  fit_cmd->add_option("overrides", fit.overrides,
+                      "Config overrides key=value, e.g. data.train_windows=2000 ode.width=64 env_options.fluid_density=1");
+
+  experiments::SampleOptions sample;
+  std::string sample_model_dir, sample_actions, sample_out;
+  auto* sample_cmd = app.add_subcommand(
+      "sample",
+      "Roll a trained model (a fit-model run directory) and the real env from the same reset states under the same "
+      "actions; writes source,episode,t,obs_*,action_* rows");
+  sample_cmd->add_option("--model", sample_model_dir, "Run directory of ndrl fit-model")->required();
+  sample_cmd->add_option("--episodes", sample.episodes, "Paths to sample")->capture_default_str();
+  sample_cmd->add_option("--horizon", sample.horizon, "States per path, the reset state included")->capture_default_str();
+  sample_cmd->add_option("--seed", sample.seed, "Seed of resets, random actions and model noise")->capture_default_str();
+  sample_cmd->add_option("--actions", sample_actions, "Replay this action CSV (t,action_0,...) instead of random actions");
+  sample_cmd->add_option("--out", sample_out, "Output CSV")->required();
+
   auto* doctor_cmd = app.add_subcommand(
       "doctor", "Report LibTorch, MuJoCo, the live BLAS, threads and a matmul GFLOP/s; exit 1 on the reference BLAS");
 
@@ -177,6 +229,14 @@ int main(int argc, char** argv) {
     if (*envs_cmd) return cmd_envs();
     if (*rollout_cmd) return cmd_rollout(rollout);
     if (*doctor_cmd) return cmd_doctor(threads);
+    if (*fit_cmd) return cmd_fit_model(fit);
+    if (*sample_cmd) {
+      sample.actions_csv = sample_actions;
+      sample.out = sample_out;
+      experiments::run_sample(sample_model_dir, sample);
+      std::printf("samples written to %s\n", sample_out.c_str());
+      return 0;
+    }
   } catch (const Error& e) {
     std::fprintf(stderr, "ndrl: %s\n", e.what());
     return static_cast<int>(e.code());

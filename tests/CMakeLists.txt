@@ -26,5 +26,7 @@ add_dependencies(ndrl_torch_tests ndrl_data)
 gtest_discover_tests(ndrl_torch_tests DISCOVERY_TIMEOUT 120)
 
 # Command-line behaviour, run against the real binary.
-add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_test.sh $<TARGET_FILE:ndrl>)
-set_tests_properties(cli.bad_input PROPERTIES LABELS "e2e")
+add_test(NAME e2e.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_test.sh $<TARGET_FILE:ndrl>)
+set_tests_properties(e2e.cli PROPERTIES LABELS "e2e")
+add_test(NAME e2e.fit_model_and_sample COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/fit_model_test.sh $<TARGET_FILE:ndrl>)
+set_tests_properties(e2e.fit_model_and_sample PROPERTIES LABELS "e2e")

@@ -95,6 +95,10 @@ class ConfigReader {
     if constexpr (detail::is_section<T>::value) {
       if (!node.IsMap()) throw_bad_value(field, detail::scalar_text(node), "must be a map of settings");
       read(node, field, out);
+    } else if constexpr (std::is_same_v<T, YAML::Node>) {
+      // A free-form map checked by its consumer (e.g. env options, validated by make_env).
+      if (!node.IsMap()) throw_bad_value(field, detail::scalar_text(node), "must be a map of settings");
+      out = YAML::Clone(node);
     } else if constexpr (std::is_same_v<T, bool>) {
       out = convert<bool>(node, field, "must be true or false");
     } else if constexpr (std::is_integral_v<T>) {
@@ -160,6 +164,8 @@ class ConfigWriter {
   static YAML::Node write_value(const T& value) {
     if constexpr (detail::is_section<T>::value) {
       return to_yaml(value);
+    } else if constexpr (std::is_same_v<T, YAML::Node>) {
+      return value && value.IsMap() ? YAML::Clone(value) : YAML::Node(YAML::NodeType::Map);
     } else if constexpr (std::is_floating_point_v<T>) {
       return YAML::Node(format_number(static_cast<double>(value)));
     } else if constexpr (std::is_arithmetic_v<T> || std::is_same_v<T, std::string>) {

@@ -14,6 +14,7 @@ void FitConfig::validate(const std::string& prefix) const {
   require(batch >= 1, join_field(prefix, "batch"), batch, "must be >= 1");
   require(max_epochs >= 1, join_field(prefix, "max_epochs"), max_epochs, "must be >= 1");
   require(val_every >= 1, join_field(prefix, "val_every"), val_every, "must be >= 1");
+  require(max_updates >= 0, join_field(prefix, "max_updates"), max_updates, "must be >= 0 (0: no cap)");
 }
 
 namespace {
@@ -37,11 +38,16 @@ FitReport fit_windows(torch::nn::Module& model, torch::optim::Optimizer& optimiz
   report.stop_reason = "max_epochs";
   EarlyStopper stopper(patience);
   std::vector<at::Tensor> best_weights;
+  const bool capped = config.max_updates > 0;
   for (int epoch = 0; epoch < config.max_epochs; ++epoch) {
+    if (capped && report.updates >= config.max_updates) {
+      report.stop_reason = "max_updates";
+      break;
+    }
     const auto order = torch::randperm(train.size(), gen, torch::kLong);
     double train_sum = 0.0;
     int batches = 0;
-    for (std::int64_t b = 0; b < train.size(); b += config.batch) {
+    for (std::int64_t b = 0; b < train.size() && !(capped && report.updates >= config.max_updates); b += config.batch) {
       const auto rows = order.slice(0, b, std::min<std::int64_t>(b + config.batch, train.size()));
       const BatchLoss l = loss(train.index(rows), true);
       if (!std::isfinite(l.logged))
@@ -57,7 +63,8 @@ FitReport fit_windows(torch::nn::Module& model, torch::optim::Optimizer& optimiz
     report.epochs = epoch + 1;
     report.last_train = train_sum / std::max(batches, 1);
     if (metrics) metrics->add(step_offset + epoch, phase, "train_loss", report.last_train);
-    if ((epoch + 1) % config.val_every != 0 && epoch + 1 != config.max_epochs) continue;
+    const bool last = epoch + 1 == config.max_epochs || (capped && report.updates >= config.max_updates);
+    if ((epoch + 1) % config.val_every != 0 && !last) continue;
     if (val.size() == 0) continue;
     report.last_val = mean_loss(loss, val, config.batch);
     if (metrics) metrics->add(step_offset + epoch, phase, "val_loss", report.last_val);

@@ -23,9 +23,11 @@ struct FitConfig {
   int val_every = 1;          // validation every n model epochs (CartPole: 50)
   bool early_stopping = true; // CartPole ODE: false (a fixed 500 epochs)
   bool restore_best = false;  // a true best-weights restore; false = the authors' no-op (last weights)
+  int max_updates = 0;        // stop after this many optimizer steps (0: no cap)
 
   template <class V>
   void fields(V& v) {
+    v("max_updates", max_updates);
     v("batch", batch);
     v("max_epochs", max_epochs);
     v("val_every", val_every);
@@ -41,7 +43,7 @@ struct FitReport {
   double best_val = 0.0;
   double last_train = 0.0;
   double last_val = 0.0;
-  std::string stop_reason;  // "patience", "max_epochs"
+  std::string stop_reason;  // "patience", "max_epochs", "max_updates"
 };
 
 // The loss of one batch of (normalised) windows; `logged` is what the metrics record (e.g. the

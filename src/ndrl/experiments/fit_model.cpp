@@ -1,0 +1,341 @@
+#include "ndrl/experiments/fit_model.hpp"
+
+#include <torch/torch.h>
+
+#include "ndrl/core/config.hpp"
+#include "ndrl/core/csv.hpp"
+#include "ndrl/core/files.hpp"
+#include "ndrl/core/log.hpp"
+#include "ndrl/core/metrics.hpp"
+#include "ndrl/core/run_dir.hpp"
+#include "ndrl/envs/registry.hpp"
+#include "ndrl/envs/rollout.hpp"
+#include "ndrl/nn/checkpoint.hpp"
+#include "ndrl/nn/init.hpp"
+#include "ndrl/nn/normalizer.hpp"
+#include "ndrl/train/early_stopper.hpp"
+#include "ndrl/train/windows.hpp"
+
+namespace ndrl::experiments {
+
+void DataConfig::validate(const std::string& prefix) const {
+  require(window >= 2, join_field(prefix, "window"), window, "must be >= 2 states");
+  require(train_windows >= 1, join_field(prefix, "train_windows"), train_windows, "must be >= 1");
+  require(val_windows >= 1, join_field(prefix, "val_windows"), val_windows, "must be >= 1");
+  require(gan_windows >= 1, join_field(prefix, "gan_windows"), gan_windows, "must be >= 1");
+  require(warmup_train_steps >= window, join_field(prefix, "warmup_train_steps"), warmup_train_steps,
+          "must be >= data.window");
+  require(warmup_val_steps >= window, join_field(prefix, "warmup_val_steps"), warmup_val_steps, "must be >= data.window");
+}
+
+void OptimConfig::validate(const std::string& prefix) const {
+  require(lr > 0, join_field(prefix, "lr"), lr, "must be > 0");
+  require(weight_decay >= 0, join_field(prefix, "weight_decay"), weight_decay, "must be >= 0");
+}
+
+void FitModelConfig::validate() const {
+  require_one_of("model", model, {"ode", "sde"});
+  require_one_of("protocol", protocol, {"cartpole", "mujoco"});
+  require(max_updates >= 0, "max_updates", max_updates, "must be >= 0 (0: the paper's budget)");
+  data.validate("data");
+  ode.validate("ode");
+  ode_optim.validate("ode_optim");
+  ode_fit.validate("ode_fit");
+  sde.validate("sde");
+  critic.validate("critic");
+  wgan.validate("wgan");
+}
+
+namespace {
+
+// envs-and-cartpole.md §4-5: the CartPole sizes and schedules.
+FitModelConfig cartpole_defaults() {
+  FitModelConfig c;
+  c.protocol = "cartpole";
+  c.data.window = 20;
+  c.ode.width = 100;
+  c.ode.n_hidden = 4;
+  c.ode_optim = {8e-4, 0.0};
+  c.ode_fit.batch = 256;
+  c.ode_fit.max_epochs = 500;
+  c.ode_fit.val_every = 50;
+  c.ode_fit.early_stopping = false;
+  c.sde.width = 32;
+  c.sde.n_hidden = 2;
+  c.sde.activation = "leaky_relu";
+  c.sde.clip = false;
+  c.critic.hidden.assign(5, 100);
+  c.critic.activation = "leaky_relu";
+  c.critic.layer_norm = false;
+  c.critic.tanh_output = true;
+  c.critic.include_actions = true;
+  c.wgan.iterations = 8000;
+  c.wgan.batch = 256;
+  c.wgan.critic_lr = 8e-5;
+  return c;
+}
+
+// mujoco-pipeline.md §2-3, first round (outer epoch 0).
+FitModelConfig mujoco_defaults() {
+  FitModelConfig c;
+  c.protocol = "mujoco";
+  c.data.window = 10;
+  c.ode_optim = {1e-3, 1e-3};
+  c.ode_fit.batch = 128;
+  c.ode_fit.max_epochs = 500;
+  return c;
+}
+
+struct Data {
+  train::WindowSet train, val, gan;  // raw
+  nn::Standardizer standardizer;
+};
+
+Data collect_cartpole(envs::Env& env, const FitModelConfig& c, Rng& rng) {
+  Data d;
+  const int T = c.data.window;
+  d.train = train::collect_random_windows(env, c.data.train_windows, T, rng);
+  d.val = train::collect_random_windows(env, c.data.val_windows, T, rng);
+  if (c.model == "sde") d.gan = train::collect_random_windows(env, c.data.gan_windows, T, rng);
+  const int S = env.spec().obs_dim, A = env.spec().act_dim;
+  const auto rows = torch::cat({d.train.obs, d.train.actions}, 2).reshape({-1, S + A});
+  d.standardizer = nn::Standardizer::fit(rows, S, /*unbiased=*/true);
+  return d;
+}
+
+// Random-policy warm-up (spec §1, §2): whole episodes until the step budget is spent, the
+// running statistics pushed at every step, windows routed with val_ratio.
+void warm_up(envs::Env& env, int steps, double val_ratio, int T, nn::RunningNormalizer& stats,
+             train::WindowBuffer& train_buf, train::WindowBuffer& val_buf, Rng& rng) {
+  const auto& spec = env.spec();
+  int done = 0;
+  while (done < steps) {
+    train::Episode ep;
+    ep.obs.push_back(env.reset());
+    while (done < steps) {
+      stats.push(ep.obs.back());
+      envs::Action a(static_cast<std::size_t>(spec.act_dim));
+      for (std::size_t j = 0; j < a.size(); ++j) a[j] = static_cast<float>(rng.uniform(spec.act_low[j], spec.act_high[j]));
+      const auto r = env.step(a);
+      ep.actions.push_back(a);
+      ep.obs.push_back(r.obs);
+      ++done;
+      if (r.terminated || r.truncated) break;
+    }
+    train::store_episode(ep, T, val_ratio, /*tail_to_train=*/true, train_buf, val_buf, rng);
+  }
+}
+
+Data collect_mujoco(envs::Env& env, const FitModelConfig& c, Rng& rng) {
+  const auto& spec = env.spec();
+  const int T = c.data.window;
+  const int capacity = c.data.warmup_train_steps + c.data.warmup_val_steps;
+  train::WindowBuffer train_buf(capacity, T, spec.obs_dim, spec.act_dim), val_buf(capacity, T, spec.obs_dim, spec.act_dim);
+  nn::RunningNormalizer stats(spec.obs_dim);
+  warm_up(env, c.data.warmup_train_steps, 0.0, T, stats, train_buf, val_buf, rng);
+  warm_up(env, c.data.warmup_val_steps, 1.0, T, stats, train_buf, val_buf, rng);
+  if (train_buf.size() == 0 || val_buf.size() == 0)
+    throw BadInput("the warm-up gave " + std::to_string(train_buf.size()) + " train and " +
+                   std::to_string(val_buf.size()) + " validation windows; raise data.warmup_*_steps");
+  Data d;
+  d.train = train_buf.all();
+  d.val = val_buf.all();
+  d.standardizer = stats.snapshot(spec.act_dim);
+  return d;
+}
+
+train::WindowSet to_model(const train::WindowSet& w, const nn::Standardizer& s) {
+  if (w.size() == 0) return w;
+  return {s.obs_to_model(w.obs), s.act_to_model(w.actions)};
+}
+
+int capped(int budget, int max_updates) { return max_updates > 0 ? std::min(budget, max_updates) : budget; }
+
+struct Models {
+  std::shared_ptr<dynamics::NeuralOde> ode;
+  std::shared_ptr<dynamics::NeuralSde> sde;
+  std::shared_ptr<dynamics::TransitionModel> top;  // the model that is saved and sampled
+};
+
+Models build_models(const FitModelConfig& c, const envs::EnvSpec& spec, at::Generator& init_gen) {
+  Models m;
+  const dynamics::ModelDims dims{spec.obs_dim, spec.act_dim, spec.dt_s};
+  m.ode = std::make_shared<dynamics::NeuralOde>(dims, c.ode);
+  nn::init_default(*m.ode, init_gen);
+  m.top = m.ode;
+  if (c.model == "sde") {
+    m.sde = std::make_shared<dynamics::NeuralSde>(m.ode, c.sde);
+    nn::init_default(*m.sde, init_gen);
+    m.top = m.sde;
+  }
+  return m;
+}
+
+std::filesystem::path model_checkpoint(const std::filesystem::path& run_dir) { return run_dir / "checkpoints" / "model.pt"; }
+
+}  // namespace
+
+FitModelConfig resolve_fit_model_config(const YAML::Node& overrides) {
+  std::string env_name = "stoch-cartpole";
+  if (overrides && overrides["env"] && overrides["env"].IsScalar()) env_name = overrides["env"].Scalar();
+  const YAML::Node env_options = overrides && overrides["env_options"] ? overrides["env_options"] : YAML::Node();
+  const auto env = envs::make_env(env_name, env_options, 0);
+  FitModelConfig config = env->spec().family == "cartpole" ? cartpole_defaults() : mujoco_defaults();
+  config.env = env_name;
+  ConfigReader::read(overrides, "", config);
+  config.validate();
+  return config;
+}
+
+void run_fit_model(const FitModelConfig& c, const std::filesystem::path& out) {
+  c.validate();
+  const RunDir dir = RunDir::open(out, yaml_text(ConfigWriter::to_yaml(c)));
+  log_to_file(dir.file("log.txt"));
+  auto log = logger();
+  log->info("fit-model: {} model on {} ({} protocol), seed {}, run directory {}", c.model, c.env, c.protocol, c.seed,
+            out.string());
+
+  auto env = envs::make_env(c.env, c.env_options, c.seed);
+  const auto& spec = env->spec();
+  Rng data_rng = Rng::derive(c.seed, "fit.data");
+  auto init_gen = nn::make_generator(Rng::derive(c.seed, "fit.init").next_u64());
+  auto train_gen = nn::make_generator(Rng::derive(c.seed, "fit.train").next_u64());
+
+  const Data data = c.protocol == "cartpole" ? collect_cartpole(*env, c, data_rng) : collect_mujoco(*env, c, data_rng);
+  log->info("data: {} train, {} validation windows of {} states", data.train.size(), data.val.size(), c.data.window);
+  Models m = build_models(c, spec, init_gen);
+  m.ode->set_standardizer(data.standardizer);
+  if (m.sde) m.sde->set_standardizer(data.standardizer);
+  const auto train_w = to_model(data.train, data.standardizer);
+  const auto val_w = to_model(data.val, data.standardizer);
+
+  MetricsLog metrics;
+  torch::optim::Adam ode_opt(m.ode->parameters(),
+                             torch::optim::AdamOptions(c.ode_optim.lr).weight_decay(c.ode_optim.weight_decay));
+  train::FitConfig fit = c.ode_fit;
+  if (c.max_updates > 0) fit.max_updates = fit.max_updates > 0 ? std::min(fit.max_updates, c.max_updates) : c.max_updates;
+  const int patience = fit.early_stopping ? train::ode_patience(0) : 1;
+  const auto ode_report =
+      train::fit_windows(*m.ode, ode_opt, train::rollout_mse_loss(*m.ode), train_w, val_w, fit, patience, train_gen,
+                         &metrics, "ode");
+  log->info("ode: {} model epochs, {} updates, stop: {}, train {:.6g}, validation {:.6g}", ode_report.epochs,
+            ode_report.updates, ode_report.stop_reason, ode_report.last_train, ode_report.last_val);
+
+  nn::Checkpoint checkpoint;
+  checkpoint.add("model", *m.top);
+  checkpoint.add("ode_optimizer", ode_opt);
+  std::unique_ptr<dynamics::WganCritic> critic;
+  std::unique_ptr<torch::optim::Adam> g_opt, d_opt;
+  if (m.sde) {
+    for (auto& p : m.ode->parameters()) p.requires_grad_(false);  // the drift is frozen for the GAN
+    const int T = c.data.window;
+    if (c.sde.clip) {
+      const auto flat = train_w.obs.reshape({-1, spec.obs_dim});
+      m.sde->set_clip_bounds(std::get<0>(flat.min(0)), std::get<0>(flat.max(0)));
+    }
+    critic = std::make_unique<dynamics::WganCritic>(spec.obs_dim, spec.act_dim, T, c.critic);
+    nn::init_default(**critic, init_gen);
+    g_opt = std::make_unique<torch::optim::Adam>(
+        m.sde->generator_parameters(), torch::optim::AdamOptions(c.wgan.generator_lr).betas({c.wgan.beta1, c.wgan.beta2}));
+    d_opt = std::make_unique<torch::optim::Adam>(
+        (*critic)->parameters(), torch::optim::AdamOptions(c.wgan.critic_lr).betas({c.wgan.beta1, c.wgan.beta2}));
+    // CartPole: an endlessly reshuffled pass over a separate GAN dataset; MuJoCo: a random
+    // batch without replacement from the training windows.
+    const train::WindowSet gan_w = c.protocol == "cartpole" ? to_model(data.gan, data.standardizer) : train_w;
+    at::Tensor order;
+    std::int64_t cursor = 0;
+    const train::BatchSource source = [&](int batch) {
+      if (c.protocol == "mujoco")
+        return gan_w.index(torch::randperm(gan_w.size(), train_gen, torch::kLong).slice(0, 0, batch));
+      if (!order.defined() || cursor >= gan_w.size()) {
+        order = torch::randperm(gan_w.size(), train_gen, torch::kLong);
+        cursor = 0;
+      }
+      const auto rows = order.slice(0, cursor, std::min<std::int64_t>(cursor + batch, gan_w.size()));
+      cursor += batch;
+      return gan_w.index(rows);
+    };
+    const int iterations = capped(c.wgan.iterations, c.max_updates);
+    const auto gan = train::train_wgan(*m.sde, *critic, *g_opt, *d_opt, source, iterations, c.wgan, train_gen, &metrics,
+                                       "gan");
+    log->info("gan: {} iterations, critic {:.5g}, generator {:.5g}, gp {:.4g}, W {:.5g}", gan.iterations,
+              gan.critic_loss, gan.generator_loss, gan.gradient_penalty, gan.w_distance);
+    checkpoint.add("critic", **critic);
+    checkpoint.add("generator_optimizer", *g_opt);
+    checkpoint.add("critic_optimizer", *d_opt);
+  }
+  metrics.write(dir.file("metrics.csv"));
+  checkpoint.save(model_checkpoint(out));
+  write_file_atomic(dir.checkpoints() / "manifest.yaml",
+                    "latest: model.pt\nkind: " + m.top->kind() + "\nenv: " + c.env + "\nphase: done\n");
+  log->info("wrote {} and {}", dir.file("metrics.csv").string(), model_checkpoint(out).string());
+}
+
+void run_sample(const std::filesystem::path& run_dir, const SampleOptions& options) {
+  if (options.episodes < 1) throw_bad_value("episodes", std::to_string(options.episodes), "must be >= 1");
+  if (options.horizon < 2) throw_bad_value("horizon", std::to_string(options.horizon), "must be >= 2 states");
+  if (!std::filesystem::exists(model_checkpoint(run_dir)))
+    throw BadInput("'" + run_dir.string() + "' holds no trained model (" + model_checkpoint(run_dir).string() +
+                   " is missing); run ndrl fit-model first");
+  const FitModelConfig c = resolve_fit_model_config(YAML::Load(read_file(run_dir / "config.yaml")));
+  auto env = envs::make_env(c.env, c.env_options, options.seed);
+  const auto& spec = env->spec();
+  auto init_gen = nn::make_generator(0);
+  Models m = build_models(c, spec, init_gen);
+  nn::Checkpoint checkpoint;
+  checkpoint.add("model", *m.top);
+  checkpoint.load(model_checkpoint(run_dir));
+
+  std::vector<envs::Action> replay;
+  if (!options.actions_csv.empty()) replay = envs::read_action_csv(options.actions_csv, spec.act_dim);
+  const int horizon = replay.empty() ? options.horizon : std::min<int>(options.horizon, static_cast<int>(replay.size()) + 1);
+  const int E = options.episodes, S = spec.obs_dim, A = spec.act_dim;
+  Rng policy = Rng::derive(options.seed, "sample.policy");
+  auto obs0 = torch::empty({E, S});
+  auto actions = torch::empty({E, horizon - 1, A});
+  std::string text = "source,episode,t";
+  for (int j = 0; j < S; ++j) text += ",obs_" + std::to_string(j);
+  for (int j = 0; j < A; ++j) text += ",action_" + std::to_string(j);
+  text += "\n";
+  auto row = [&](const char* source, int e, int t, const float* obs, const float* act) {
+    text += std::string(source) + "," + std::to_string(e) + "," + std::to_string(t);
+    for (int j = 0; j < S; ++j) text += "," + format_float(obs[j]);
+    for (int j = 0; j < A; ++j) text += act ? "," + format_float(act[j]) : std::string(",");
+    text += "\n";
+  };
+  for (int e = 0; e < E; ++e) {
+    envs::Obs obs = e == 0 ? env->reset(options.seed) : env->reset();
+    std::copy(obs.begin(), obs.end(), obs0[e].data_ptr<float>());
+    for (int t = 0; t + 1 < horizon; ++t) {
+      envs::Action a(static_cast<std::size_t>(A));
+      for (int j = 0; j < A; ++j)
+        a[static_cast<std::size_t>(j)] = replay.empty() ? static_cast<float>(policy.uniform(spec.act_low[static_cast<std::size_t>(j)], spec.act_high[static_cast<std::size_t>(j)]))
+                                                        : replay[static_cast<std::size_t>(t)][static_cast<std::size_t>(j)];
+      std::copy(a.begin(), a.end(), actions[e][t].data_ptr<float>());
+    }
+    // The real path under the same actions, until it terminates.
+    for (int t = 0;; ++t) {
+      const bool has_action = t + 1 < horizon;
+      row("real", e, t, obs.data(), has_action ? actions[e][t].data_ptr<float>() : nullptr);
+      if (!has_action) break;
+      const auto r = env->step(envs::Action(actions[e][t].data_ptr<float>(), actions[e][t].data_ptr<float>() + A));
+      obs = r.obs;
+      if (r.terminated || r.truncated) {
+        row("real", e, t + 1, obs.data(), nullptr);
+        break;
+      }
+    }
+  }
+  auto gen = nn::make_generator(Rng::derive(options.seed, "sample.model").next_u64());
+  torch::NoGradGuard no_grad;
+  const auto st = m.top->standardizer();
+  const auto path = st.obs_from_model(m.top->rollout(st.obs_to_model(obs0), st.act_to_model(actions), horizon, gen))
+                        .contiguous();  // [E, T, S]
+  path.select(1, 0).copy_(obs0);  // t = 0 is the real state itself (no round trip through the scaling)
+  for (int e = 0; e < E; ++e)
+    for (int t = 0; t < horizon; ++t)
+      row("model", e, t, path[e][t].data_ptr<float>(), t + 1 < horizon ? actions[e][t].data_ptr<float>() : nullptr);
+  write_file_atomic(options.out, text);
+}
+
+}  // namespace ndrl::experiments

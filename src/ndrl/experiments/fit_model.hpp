@@ -1,0 +1,111 @@
+// `ndrl fit-model`: collect random-policy data from an env, train one transition model the way
+// the paper's code trains it, and write its losses and checkpoint into a run directory.
+// `ndrl sample`: roll a trained model from real reset states and write the paths.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "ndrl/dynamics/critic.hpp"
+#include "ndrl/dynamics/neural_ode.hpp"
+#include "ndrl/dynamics/neural_sde.hpp"
+#include "ndrl/train/fit.hpp"
+#include "ndrl/train/wgan.hpp"
+
+namespace ndrl::experiments {
+
+// How much random-policy data each protocol collects.
+struct DataConfig {
+  int window = 20;  // states per window: CartPole 20, MuJoCo 10
+  // CartPole (envs-and-cartpole.md §3.2, §4, §5): one window per episode.
+  int train_windows = 25600;
+  int val_windows = 12800;
+  int gan_windows = 60000;
+  // MuJoCo (mujoco-pipeline.md §1, §2.3): warm-up steps cut into windows.
+  int warmup_train_steps = 1500;
+  int warmup_val_steps = 1000;
+
+  template <class V>
+  void fields(V& v) {
+    v("window", window);
+    v("train_windows", train_windows);
+    v("val_windows", val_windows);
+    v("gan_windows", gan_windows);
+    v("warmup_train_steps", warmup_train_steps);
+    v("warmup_val_steps", warmup_val_steps);
+  }
+  void validate(const std::string& prefix) const;
+};
+
+struct OptimConfig {
+  double lr = 1e-3;
+  double weight_decay = 1e-3;  // coupled L2 (Adam's weight_decay), not AdamW
+
+  template <class V>
+  void fields(V& v) {
+    v("lr", lr);
+    v("weight_decay", weight_decay);
+  }
+  void validate(const std::string& prefix) const;
+};
+
+struct FitModelConfig {
+  std::string env = "stoch-cartpole";
+  YAML::Node env_options;  // the env's own keys (e.g. fluid_density), checked by the env
+  std::string model = "ode";  // ode | sde
+  std::string protocol = "cartpole";  // cartpole | mujoco: data and schedule of the paper's two experiments
+  std::uint64_t seed = 0;
+  int max_updates = 0;  // cap on every training phase's updates (0: the paper's budget)
+  DataConfig data;
+  dynamics::NeuralOdeConfig ode;
+  OptimConfig ode_optim;
+  train::FitConfig ode_fit;
+  dynamics::NeuralSdeConfig sde;
+  dynamics::CriticConfig critic;
+  train::WganConfig wgan;
+
+  template <class V>
+  void fields(V& v) {
+    v("env", env);
+    v("env_options", env_options);
+    v("model", model);
+    v("protocol", protocol);
+    v("seed", seed);
+    v("max_updates", max_updates);
+    v("data", data);
+    v("ode", ode);
+    v("ode_optim", ode_optim);
+    v("ode_fit", ode_fit);
+    v("sde", sde);
+    v("critic", critic);
+    v("wgan", wgan);
+  }
+  void validate() const;
+};
+
+// The defaults of the paper's protocol for `env` (CartPole sizes and schedules, or MuJoCo's),
+// then `overrides` (a YAML map of FitModelConfig keys) on top.
+FitModelConfig resolve_fit_model_config(const YAML::Node& overrides);
+
+// Trains into `run_dir` (config.yaml, metrics.csv, log.txt, checkpoints/model.pt).
+void run_fit_model(const FitModelConfig& config, const std::filesystem::path& run_dir);
+
+struct SampleOptions {
+  int episodes = 10;
+  int horizon = 20;
+  std::uint64_t seed = 0;
+  std::filesystem::path actions_csv;  // empty: uniform random actions
+  std::filesystem::path out;
+};
+
+// Loads the model of a fit-model run and, for each episode, resets the real env, then rolls
+// the model (sampling its noise) and the real env under the same actions from that state.
+// Writes `source,episode,t,obs_*,action_*` rows (source = model or real; action = the action
+// taken at t, empty on the last row).
+void run_sample(const std::filesystem::path& run_dir, const SampleOptions& options);
+
+}  // namespace ndrl::experiments
