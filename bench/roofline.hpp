@@ -1,0 +1,43 @@
+// The machine's own matrix-product roofline for given shapes: what the same matrix products
+// cost through LibTorch in isolation. Benchmarks report roofline_time / their_time.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <chrono>
+#include <vector>
+
+namespace ndrl::bench {
+
+// Seconds per [m, k] x [k, n] float32 product, timed over ~`budget_s`.
+inline double matmul_seconds(std::int64_t m, std::int64_t k, std::int64_t n, double budget_s = 0.05) {
+  torch::NoGradGuard no_grad;
+  const auto a = torch::randn({m, k}), b = torch::randn({k, n});
+  auto c = torch::empty({m, n});
+  torch::mm_out(c, a, b);
+  long reps = 0;
+  const auto start = std::chrono::steady_clock::now();
+  double elapsed = 0;
+  do {
+    torch::mm_out(c, a, b);
+    ++reps;
+    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  } while (elapsed < budget_s);
+  return elapsed / static_cast<double>(reps);
+}
+
+// Roofline of a forward pass of an MLP with the given layer widths [in, h1, ..., out] on
+// `batch` rows.
+inline double mlp_forward_roofline_s(std::int64_t batch, const std::vector<std::int64_t>& widths) {
+  double s = 0;
+  for (std::size_t i = 0; i + 1 < widths.size(); ++i) s += matmul_seconds(batch, widths[i], widths[i + 1]);
+  return s;
+}
+
+inline double mlp_flops(std::int64_t batch, const std::vector<std::int64_t>& widths) {
+  double f = 0;
+  for (std::size_t i = 0; i + 1 < widths.size(); ++i) f += 2.0 * batch * widths[i] * widths[i + 1];
+  return f;
+}
+
+}  // namespace ndrl::bench
