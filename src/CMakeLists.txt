@@ -10,6 +10,7 @@ add_library(ndrl_core STATIC
   ndrl/core/log.cpp
   ndrl/core/metrics.cpp
   ndrl/core/rng.cpp
+  ndrl/core/stats.cpp
   ndrl/core/run_dir.cpp)
 target_include_directories(ndrl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ndrl_core PUBLIC yaml-cpp spdlog::spdlog fmt::fmt Threads::Threads)

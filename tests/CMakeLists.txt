@@ -8,6 +8,7 @@ add_executable(ndrl_unit_tests
   core/error_test.cpp
   core/files_test.cpp
   core/rng_test.cpp
+  core/stats_test.cpp
   envs/cartpole_test.cpp
   envs/mujoco_env_test.cpp
   envs/registry_test.cpp)

@@ -1,0 +1,103 @@
+#include "ndrl/core/stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "ndrl/core/error.hpp"
+
+namespace ndrl::stats {
+
+double wasserstein1(std::vector<double> x, std::vector<double> y) {
+  if (x.empty() || y.empty()) throw Error(ExitCode::failure, "wasserstein1 of an empty sample");
+  std::sort(x.begin(), x.end());
+  std::sort(y.begin(), y.end());
+  // Sweep the merged support; between consecutive points the CDF gap is constant.
+  const double nx = static_cast<double>(x.size()), ny = static_cast<double>(y.size());
+  std::size_t i = 0, j = 0;
+  double total = 0.0, prev = std::min(x[0], y[0]);
+  while (i < x.size() || j < y.size()) {
+    const double next = (j >= y.size() || (i < x.size() && x[i] <= y[j])) ? x[i] : y[j];
+    total += std::fabs(static_cast<double>(i) / nx - static_cast<double>(j) / ny) * (next - prev);
+    prev = next;
+    while (i < x.size() && x[i] == next) ++i;
+    while (j < y.size() && y[j] == next) ++j;
+  }
+  return total;
+}
+
+namespace {
+// Sum over all ordered pairs (a in sorted u, b in sorted v) of |a - b|, in O(n + m) after sorting.
+double sum_abs_diff(const std::vector<double>& u, const std::vector<double>& v) {
+  double total = 0.0, prefix = 0.0;
+  std::size_t j = 0;
+  const double sum_v = std::accumulate(v.begin(), v.end(), 0.0);
+  for (double a : u) {
+    while (j < v.size() && v[j] <= a) prefix += v[j++];
+    const double below = static_cast<double>(j), above = static_cast<double>(v.size() - j);
+    total += a * below - prefix + (sum_v - prefix) - a * above;
+  }
+  return total;
+}
+}  // namespace
+
+double energy_distance(std::vector<double> x, std::vector<double> y) {
+  if (x.empty() || y.empty()) throw Error(ExitCode::failure, "energy_distance of an empty sample");
+  std::sort(x.begin(), x.end());
+  std::sort(y.begin(), y.end());
+  const double nx = static_cast<double>(x.size()), ny = static_cast<double>(y.size());
+  const double xy = sum_abs_diff(x, y) / (nx * ny);
+  const double xx = sum_abs_diff(x, x) / (nx * nx);
+  const double yy = sum_abs_diff(y, y) / (ny * ny);
+  return std::sqrt(std::max(0.0, 2 * xy - xx - yy));
+}
+
+Interval bootstrap(double (*statistic)(std::vector<double>, std::vector<double>), const std::vector<double>& x,
+                   const std::vector<double>& y, int resamples, double level, Rng& rng) {
+  Interval out;
+  out.estimate = statistic(x, y);
+  std::vector<double> values;
+  values.reserve(static_cast<std::size_t>(resamples));
+  std::vector<double> bx(x.size()), by(y.size());
+  for (int r = 0; r < resamples; ++r) {
+    for (auto& v : bx) v = x[rng.below(x.size())];
+    for (auto& v : by) v = y[rng.below(y.size())];
+    values.push_back(statistic(bx, by));
+  }
+  std::sort(values.begin(), values.end());
+  auto quantile = [&](double q) {
+    const double pos = q * static_cast<double>(values.size() - 1);
+    const auto lo = static_cast<std::size_t>(std::floor(pos));
+    const auto hi = std::min(lo + 1, values.size() - 1);
+    return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
+  };
+  out.low = quantile((1 - level) / 2);
+  out.high = quantile(1 - (1 - level) / 2);
+  return out;
+}
+
+double mean(const std::vector<double>& x) {
+  return x.empty() ? std::nan("") : std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
+}
+
+double population_std(const std::vector<double>& x) {
+  const double m = mean(x);
+  double s = 0.0;
+  for (double v : x) s += (v - m) * (v - m);
+  return x.empty() ? std::nan("") : std::sqrt(s / static_cast<double>(x.size()));
+}
+
+double interquartile_mean(std::vector<double> x) {
+  if (x.empty()) return std::nan("");
+  std::sort(x.begin(), x.end());
+  // Weighted so that exactly the middle half of the mass counts (also for n not divisible by 4).
+  const double n = static_cast<double>(x.size()), lo = n / 4, hi = 3 * n / 4;
+  double total = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double a = std::max(lo, static_cast<double>(i)), b = std::min(hi, static_cast<double>(i + 1));
+    if (b > a) total += (b - a) * x[i];
+  }
+  return total / (hi - lo);
+}
+
+}  // namespace ndrl::stats
