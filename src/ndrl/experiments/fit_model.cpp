@@ -151,26 +151,6 @@ train::WindowSet to_model(const train::WindowSet& w, const nn::Standardizer& s) 
 
 int capped(int budget, int max_updates) { return max_updates > 0 ? std::min(budget, max_updates) : budget; }
 
-struct Models {
-  std::shared_ptr<dynamics::NeuralOde> ode;
-  std::shared_ptr<dynamics::NeuralSde> sde;
-  std::shared_ptr<dynamics::TransitionModel> top;  // the model that is saved and sampled
-};
-
-Models build_models(const FitModelConfig& c, const envs::EnvSpec& spec, at::Generator& init_gen) {
-  Models m;
-  const dynamics::ModelDims dims{spec.obs_dim, spec.act_dim, spec.dt_s};
-  m.ode = std::make_shared<dynamics::NeuralOde>(dims, c.ode);
-  nn::init_default(*m.ode, init_gen);
-  m.top = m.ode;
-  if (c.model == "sde") {
-    m.sde = std::make_shared<dynamics::NeuralSde>(m.ode, c.sde);
-    nn::init_default(*m.sde, init_gen);
-    m.top = m.sde;
-  }
-  return m;
-}
-
 std::filesystem::path model_checkpoint(const std::filesystem::path& run_dir) { return run_dir / "checkpoints" / "model.pt"; }
 
 }  // namespace
@@ -187,88 +167,102 @@ FitModelConfig resolve_fit_model_config(const YAML::Node& overrides) {
   return config;
 }
 
-void run_fit_model(const FitModelConfig& c, const std::filesystem::path& out) {
-  c.validate();
-  const RunDir dir = RunDir::open(out, yaml_text(ConfigWriter::to_yaml(c)));
-  log_to_file(dir.file("log.txt"));
+FittedModels::FittedModels(const FitModelConfig& config, const envs::EnvSpec& spec) : config_(config), spec_(spec) {
+  config_.validate();
+  auto init_gen = nn::make_generator(Rng::derive(config_.seed, "fit.init").next_u64());
+  const dynamics::ModelDims dims{spec.obs_dim, spec.act_dim, spec.dt_s};
+  ode = std::make_shared<dynamics::NeuralOde>(dims, config_.ode);
+  nn::init_default(*ode, init_gen);
+  top = ode;
+  ode_opt_ = std::make_unique<torch::optim::Adam>(
+      ode->parameters(), torch::optim::AdamOptions(config_.ode_optim.lr).weight_decay(config_.ode_optim.weight_decay));
+  checkpoint_.add("ode_optimizer", *ode_opt_);
+  if (config_.model == "sde") {
+    sde = std::make_shared<dynamics::NeuralSde>(ode, config_.sde);
+    nn::init_default(*sde, init_gen);
+    top = sde;
+    critic_ = std::make_unique<dynamics::WganCritic>(spec.obs_dim, spec.act_dim, config_.data.window, config_.critic);
+    nn::init_default(**critic_, init_gen);
+    const auto betas = std::make_tuple(config_.wgan.beta1, config_.wgan.beta2);
+    g_opt_ = std::make_unique<torch::optim::Adam>(sde->generator_parameters(),
+                                                  torch::optim::AdamOptions(config_.wgan.generator_lr).betas(betas));
+    d_opt_ = std::make_unique<torch::optim::Adam>((*critic_)->parameters(),
+                                                  torch::optim::AdamOptions(config_.wgan.critic_lr).betas(betas));
+    checkpoint_.add("critic", **critic_);
+    checkpoint_.add("generator_optimizer", *g_opt_);
+    checkpoint_.add("critic_optimizer", *d_opt_);
+  }
+  checkpoint_.add("model", *top);
+}
+
+FittedModels::~FittedModels() = default;
+
+void FittedModels::fit(envs::Env& env, MetricsLog& metrics) {
+  const FitModelConfig& c = config_;
   auto log = logger();
-  log->info("fit-model: {} model on {} ({} protocol), seed {}, run directory {}", c.model, c.env, c.protocol, c.seed,
-            out.string());
-
-  auto env = envs::make_env(c.env, c.env_options, c.seed);
-  const auto& spec = env->spec();
   Rng data_rng = Rng::derive(c.seed, "fit.data");
-  auto init_gen = nn::make_generator(Rng::derive(c.seed, "fit.init").next_u64());
   auto train_gen = nn::make_generator(Rng::derive(c.seed, "fit.train").next_u64());
-
-  const Data data = c.protocol == "cartpole" ? collect_cartpole(*env, c, data_rng) : collect_mujoco(*env, c, data_rng);
+  const Data data = c.protocol == "cartpole" ? collect_cartpole(env, c, data_rng) : collect_mujoco(env, c, data_rng);
   log->info("data: {} train, {} validation windows of {} states", data.train.size(), data.val.size(), c.data.window);
-  Models m = build_models(c, spec, init_gen);
-  m.ode->set_standardizer(data.standardizer);
-  if (m.sde) m.sde->set_standardizer(data.standardizer);
+  ode->set_standardizer(data.standardizer);
+  if (sde) sde->set_standardizer(data.standardizer);
   const auto train_w = to_model(data.train, data.standardizer);
   const auto val_w = to_model(data.val, data.standardizer);
 
-  MetricsLog metrics;
-  torch::optim::Adam ode_opt(m.ode->parameters(),
-                             torch::optim::AdamOptions(c.ode_optim.lr).weight_decay(c.ode_optim.weight_decay));
   train::FitConfig fit = c.ode_fit;
   if (c.max_updates > 0) fit.max_updates = fit.max_updates > 0 ? std::min(fit.max_updates, c.max_updates) : c.max_updates;
   const int patience = fit.early_stopping ? train::ode_patience(0) : 1;
   const auto ode_report =
-      train::fit_windows(*m.ode, ode_opt, train::rollout_mse_loss(*m.ode), train_w, val_w, fit, patience, train_gen,
+      train::fit_windows(*ode, *ode_opt_, train::rollout_mse_loss(*ode), train_w, val_w, fit, patience, train_gen,
                          &metrics, "ode");
   log->info("ode: {} model epochs, {} updates, stop: {}, train {:.6g}, validation {:.6g}", ode_report.epochs,
             ode_report.updates, ode_report.stop_reason, ode_report.last_train, ode_report.last_val);
+  if (!sde) return;
 
-  nn::Checkpoint checkpoint;
-  checkpoint.add("model", *m.top);
-  checkpoint.add("ode_optimizer", ode_opt);
-  std::unique_ptr<dynamics::WganCritic> critic;
-  std::unique_ptr<torch::optim::Adam> g_opt, d_opt;
-  if (m.sde) {
-    for (auto& p : m.ode->parameters()) p.requires_grad_(false);  // the drift is frozen for the GAN
-    const int T = c.data.window;
-    if (c.sde.clip) {
-      const auto flat = train_w.obs.reshape({-1, spec.obs_dim});
-      m.sde->set_clip_bounds(std::get<0>(flat.min(0)), std::get<0>(flat.max(0)));
-    }
-    critic = std::make_unique<dynamics::WganCritic>(spec.obs_dim, spec.act_dim, T, c.critic);
-    nn::init_default(**critic, init_gen);
-    g_opt = std::make_unique<torch::optim::Adam>(
-        m.sde->generator_parameters(), torch::optim::AdamOptions(c.wgan.generator_lr).betas({c.wgan.beta1, c.wgan.beta2}));
-    d_opt = std::make_unique<torch::optim::Adam>(
-        (*critic)->parameters(), torch::optim::AdamOptions(c.wgan.critic_lr).betas({c.wgan.beta1, c.wgan.beta2}));
-    // CartPole: an endlessly reshuffled pass over a separate GAN dataset; MuJoCo: a random
-    // batch without replacement from the training windows.
-    const train::WindowSet gan_w = c.protocol == "cartpole" ? to_model(data.gan, data.standardizer) : train_w;
-    at::Tensor order;
-    std::int64_t cursor = 0;
-    const train::BatchSource source = [&](int batch) {
-      if (c.protocol == "mujoco")
-        return gan_w.index(torch::randperm(gan_w.size(), train_gen, torch::kLong).slice(0, 0, batch));
-      if (!order.defined() || cursor >= gan_w.size()) {
-        order = torch::randperm(gan_w.size(), train_gen, torch::kLong);
-        cursor = 0;
-      }
-      const auto rows = order.slice(0, cursor, std::min<std::int64_t>(cursor + batch, gan_w.size()));
-      cursor += batch;
-      return gan_w.index(rows);
-    };
-    const int iterations = capped(c.wgan.iterations, c.max_updates);
-    const auto gan = train::train_wgan(*m.sde, *critic, *g_opt, *d_opt, source, iterations, c.wgan, train_gen, &metrics,
-                                       "gan");
-    log->info("gan: {} iterations, critic {:.5g}, generator {:.5g}, gp {:.4g}, W {:.5g}", gan.iterations,
-              gan.critic_loss, gan.generator_loss, gan.gradient_penalty, gan.w_distance);
-    checkpoint.add("critic", **critic);
-    checkpoint.add("generator_optimizer", *g_opt);
-    checkpoint.add("critic_optimizer", *d_opt);
+  for (auto& p : ode->parameters()) p.requires_grad_(false);  // the drift is frozen for the GAN
+  if (c.sde.clip) {
+    const auto flat = train_w.obs.reshape({-1, spec_.obs_dim});
+    sde->set_clip_bounds(std::get<0>(flat.min(0)), std::get<0>(flat.max(0)));
   }
+  // CartPole: an endlessly reshuffled pass over a separate GAN dataset; MuJoCo: a random
+  // batch without replacement from the training windows.
+  const train::WindowSet gan_w = c.protocol == "cartpole" ? to_model(data.gan, data.standardizer) : train_w;
+  at::Tensor order;
+  std::int64_t cursor = 0;
+  const train::BatchSource source = [&](int batch) {
+    if (c.protocol == "mujoco")
+      return gan_w.index(torch::randperm(gan_w.size(), train_gen, torch::kLong).slice(0, 0, batch));
+    if (!order.defined() || cursor >= gan_w.size()) {
+      order = torch::randperm(gan_w.size(), train_gen, torch::kLong);
+      cursor = 0;
+    }
+    const auto rows = order.slice(0, cursor, std::min<std::int64_t>(cursor + batch, gan_w.size()));
+    cursor += batch;
+    return gan_w.index(rows);
+  };
+  const int iterations = capped(c.wgan.iterations, c.max_updates);
+  const auto gan = train::train_wgan(*sde, *critic_, *g_opt_, *d_opt_, source, iterations, c.wgan, train_gen, &metrics,
+                                     "gan");
+  log->info("gan: {} iterations, critic {:.5g}, generator {:.5g}, gp {:.4g}, W {:.5g}", gan.iterations,
+            gan.critic_loss, gan.generator_loss, gan.gradient_penalty, gan.w_distance);
+  for (auto& p : ode->parameters()) p.requires_grad_(true);
+}
+
+void run_fit_model(const FitModelConfig& c, const std::filesystem::path& out) {
+  c.validate();
+  const RunDir dir = RunDir::open(out, yaml_text(ConfigWriter::to_yaml(c)));
+  log_to_file(dir.file("log.txt"));
+  logger()->info("fit-model: {} model on {} ({} protocol), seed {}, run directory {}", c.model, c.env, c.protocol,
+                 c.seed, out.string());
+  auto env = envs::make_env(c.env, c.env_options, c.seed);
+  FittedModels models(c, env->spec());
+  MetricsLog metrics;
+  models.fit(*env, metrics);
   metrics.write(dir.file("metrics.csv"));
-  checkpoint.save(model_checkpoint(out));
+  models.checkpoint().save(model_checkpoint(out));
   write_file_atomic(dir.checkpoints() / "manifest.yaml",
-                    "latest: model.pt\nkind: " + m.top->kind() + "\nenv: " + c.env + "\nphase: done\n");
-  log->info("wrote {} and {}", dir.file("metrics.csv").string(), model_checkpoint(out).string());
+                    "latest: model.pt\nkind: " + models.top->kind() + "\nenv: " + c.env + "\nphase: done\n");
+  logger()->info("wrote {} and {}", dir.file("metrics.csv").string(), model_checkpoint(out).string());
 }
 
 void run_sample(const std::filesystem::path& run_dir, const SampleOptions& options) {
@@ -280,11 +274,8 @@ void run_sample(const std::filesystem::path& run_dir, const SampleOptions& optio
   const FitModelConfig c = resolve_fit_model_config(YAML::Load(read_file(run_dir / "config.yaml")));
   auto env = envs::make_env(c.env, c.env_options, options.seed);
   const auto& spec = env->spec();
-  auto init_gen = nn::make_generator(0);
-  Models m = build_models(c, spec, init_gen);
-  nn::Checkpoint checkpoint;
-  checkpoint.add("model", *m.top);
-  checkpoint.load(model_checkpoint(run_dir));
+  FittedModels m(c, spec);
+  m.checkpoint().load(model_checkpoint(run_dir));
 
   std::vector<envs::Action> replay;
   if (!options.actions_csv.empty()) replay = envs::read_action_csv(options.actions_csv, spec.act_dim);

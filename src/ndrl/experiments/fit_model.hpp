@@ -10,9 +10,14 @@
 #include <memory>
 #include <string>
 
+#include <torch/optim/adam.h>
+
+#include "ndrl/core/metrics.hpp"
 #include "ndrl/dynamics/critic.hpp"
 #include "ndrl/dynamics/neural_ode.hpp"
 #include "ndrl/dynamics/neural_sde.hpp"
+#include "ndrl/envs/env.hpp"
+#include "ndrl/nn/checkpoint.hpp"
 #include "ndrl/train/fit.hpp"
 #include "ndrl/train/wgan.hpp"
 
@@ -90,6 +95,28 @@ struct FitModelConfig {
 // The defaults of the paper's protocol for `env` (CartPole sizes and schedules, or MuJoCo's),
 // then `overrides` (a YAML map of FitModelConfig keys) on top.
 FitModelConfig resolve_fit_model_config(const YAML::Node& overrides);
+
+// The models of one fit, their optimizers and critic, held together because one checkpoint
+// covers them all. Built (and initialised from config.seed) for an env spec; fit() collects the
+// protocol's data from `env` and trains.
+class FittedModels {
+ public:
+  FittedModels(const FitModelConfig& config, const envs::EnvSpec& spec);
+  ~FittedModels();
+  void fit(envs::Env& env, MetricsLog& metrics);
+  nn::Checkpoint& checkpoint() { return checkpoint_; }
+
+  std::shared_ptr<dynamics::NeuralOde> ode;
+  std::shared_ptr<dynamics::NeuralSde> sde;         // model = sde only
+  std::shared_ptr<dynamics::TransitionModel> top;  // the configured model (sde holds the ode as its drift)
+
+ private:
+  FitModelConfig config_;
+  envs::EnvSpec spec_;
+  std::unique_ptr<torch::optim::Adam> ode_opt_, g_opt_, d_opt_;
+  std::unique_ptr<dynamics::WganCritic> critic_;
+  nn::Checkpoint checkpoint_;
+};
 
 // Trains into `run_dir` (config.yaml, metrics.csv, log.txt, checkpoints/model.pt).
 void run_fit_model(const FitModelConfig& config, const std::filesystem::path& run_dir);
