@@ -126,30 +126,34 @@ TEST(GaussianEnsemble, InitIsNormalWithHalfInverseRootFanInAndTruncatesOnlyWhenA
 // --- (5) batched forward against a per-member loop ----------------------------------------
 
 TEST(GaussianEnsemble, BatchedForwardEqualsPerMemberLoop) {
-  auto gen = nn::make_generator(5);
-  GaussianEnsemble model({4, 2, 0.0}, small_config({16, 24, 8}), gen);
-  {
-    torch::NoGradGuard no_grad;  // non-zero biases, so they are checked too
-    for (const auto& b : model.biases()) b.normal_(0.0, 0.3, gen);
-  }
-  const auto obs = torch::randn({37, 4}, gen) * 3.0 + 1.0;
-  const auto act = torch::rand({37, 2}, gen) * 2.0 - 1.0;
-  model.fit_input_scaler(torch::cat({obs, act}, 1));
-  torch::NoGradGuard no_grad;
-  const auto batched = model.predict_all(obs, act);
-  const auto ref = per_member_forward(model, obs, act);
-  ASSERT_EQ(batched.mean.sizes(), (std::vector<std::int64_t>{7, 37, 5}));
-  EXPECT_LT(max_abs_diff(batched.mean, ref.mean), 1e-5);
-  EXPECT_LT(max_abs_diff(batched.logvar, ref.logvar), 1e-5);
+  for (int chunk : {0, 5}) {
+    auto gen = nn::make_generator(5);
+    auto cfg = small_config({16, 24, 8});
+    cfg.inference_chunk = chunk;  // whole, and in chunks of 5 rows (the last one partial)
+    GaussianEnsemble model({4, 2, 0.0}, cfg, gen);
+    {
+      torch::NoGradGuard no_grad;  // non-zero biases, so they are checked too
+      for (const auto& b : model.biases()) b.normal_(0.0, 0.3, gen);
+    }
+    const auto obs = torch::randn({37, 4}, gen) * 3.0 + 1.0;
+    const auto act = torch::rand({37, 2}, gen) * 2.0 - 1.0;
+    model.fit_input_scaler(torch::cat({obs, act}, 1));
+    torch::NoGradGuard no_grad;
+    const auto batched = model.predict_all(obs, act);
+    const auto ref = per_member_forward(model, obs, act);
+    ASSERT_EQ(batched.mean.sizes(), (std::vector<std::int64_t>{7, 37, 5}));
+    EXPECT_LT(max_abs_diff(batched.mean, ref.mean), 1e-5);
+    EXPECT_LT(max_abs_diff(batched.logvar, ref.logvar), 1e-5);
 
-  // One batch per member ([E, B, in]) gives member e the result of its own rows.
-  const auto per_member_obs = torch::randn({7, 11, 4}, gen);
-  const auto per_member_act = torch::randn({7, 11, 2}, gen);
-  const auto scaled = model.scale_inputs(torch::cat({per_member_obs, per_member_act}, 2));
-  const auto own = model.forward_scaled(scaled);
-  for (int e = 0; e < 7; ++e) {
-    const auto r = per_member_forward(model, per_member_obs[e], per_member_act[e]);
-    EXPECT_LT(max_abs_diff(own.mean[e], r.mean[e]), 1e-5) << "member " << e;
+    // One batch per member ([E, B, in]) gives member e the result of its own rows.
+    const auto per_member_obs = torch::randn({7, 11, 4}, gen);
+    const auto per_member_act = torch::randn({7, 11, 2}, gen);
+    const auto scaled = model.scale_inputs(torch::cat({per_member_obs, per_member_act}, 2));
+    const auto own = model.forward_scaled(scaled);
+    for (int e = 0; e < 7; ++e) {
+      const auto r = per_member_forward(model, per_member_obs[e], per_member_act[e]);
+      EXPECT_LT(max_abs_diff(own.mean[e], r.mean[e]), 1e-5) << "member " << e;
+    }
   }
 }
 
@@ -444,11 +448,12 @@ TEST(EnsembleStopper, NanNeverImprovesAndLowestMembersSortsItLast) {
 // --- fitting -------------------------------------------------------------------------------
 
 // Transitions of a 2-D state, 1-D action system with a reward, for fitting tests.
-EnsembleData toy_data(std::int64_t n, at::Generator& gen) {
+EnsembleData toy_data(std::int64_t n, at::Generator& gen, double noise = 1.0) {
   const auto obs = torch::rand({n, 2}, gen) * 4.0 - 2.0;
   const auto act = torch::rand({n, 1}, gen) * 2.0 - 1.0;
-  const auto next = obs + 0.1 * torch::cat({torch::sin(obs.slice(1, 1)), act}, 1) + 0.01 * torch::randn({n, 2}, gen);
-  const auto reward = -obs.pow(2).sum(1) + 0.05 * torch::randn({n}, gen);
+  const auto next =
+      obs + 0.1 * torch::cat({torch::sin(obs.slice(1, 1)), act}, 1) + 0.01 * noise * torch::randn({n, 2}, gen);
+  const auto reward = -obs.pow(2).sum(1) + 0.05 * noise * torch::randn({n}, gen);
   return make_ensemble_data(obs, act, reward, next);
 }
 
@@ -519,7 +524,7 @@ TEST(EnsembleFit, DefaultRuleTrainsUntilStallAndLowersTheHoldoutError) {
   EnsembleFitConfig cfg;
   cfg.batch = 128;
   EnsembleTrainer trainer(model, cfg);
-  const auto data = toy_data(2000, gen);
+  const auto data = toy_data(1500, gen, 10.0);  // noisy, so the holdout error plateaus early
   MetricsLog metrics;
   const auto report = trainer.fit(data, gen, &metrics);
   EXPECT_EQ(report.stop_reason, "stall");
@@ -586,7 +591,8 @@ TEST(EnsembleFit, NanLossIsAClearError) {
 // pools roughly 200 neighbours (a smoothing width of ~0.2), so sampling alone gives a relative
 // sd of sqrt(2 / 200) = 10% on the variance and 5% on sigma; 25% leaves room for 5 such sd
 // at the worst of the grid points, checked inside [-1.8, 1.8] where neighbours exist on both
-// sides.
+// sides. The mean's error from the same pooling has sd sigma / sqrt(200) = 0.07 sigma: bound
+// 0.5 sigma(x). Observed over seeds 40..45: worst sd error 0.08-0.15, mean error <= 0.21 sigma.
 TEST(GaussianEnsemble, LearnsHeteroscedasticNoiseWithinQuarter) {
   auto gen = nn::make_generator(40);
   const std::int64_t n = 5000;
@@ -595,13 +601,12 @@ TEST(GaussianEnsemble, LearnsHeteroscedasticNoiseWithinQuarter) {
   const auto y = torch::sin(x) + sigma(x) * torch::randn({n, 1}, gen);
   const auto reward = 0.5 * x + 0.1 * torch::randn({n, 1}, gen);
   const auto act = torch::zeros({n, 1});
-  auto cfg = small_config({64, 64});
-  GaussianEnsemble model({1, 1, 0.0}, cfg, gen);
+  GaussianEnsemble model({1, 1, 0.0}, small_config({32, 32}), gen);
   EnsembleFitConfig fit;
   fit.batch = 256;
   fit.lr = 3e-3;
   fit.max_stall = 1000;  // train for the epoch cap: the stopping rule looks at the means only
-  fit.max_epochs = 150;
+  fit.max_epochs = 100;
   EnsembleTrainer trainer(model, fit);
   trainer.fit(make_ensemble_data(x, act, reward, x + y), gen);
 
@@ -616,9 +621,9 @@ TEST(GaussianEnsemble, LearnsHeteroscedasticNoiseWithinQuarter) {
               reward_rel);
   EXPECT_LT(worst, 0.25);
   EXPECT_LT(reward_rel, 0.25);
-  // And the mean tracks sin(x) well inside the smallest noise level.
-  const auto mean_err = (pred.mean.index_select(0, model.elite_index()).mean(0).select(1, 1) - torch::sin(grid).squeeze(1));
-  EXPECT_LT(mean_err.abs().max().item<double>(), 0.05);
+  const auto mean = pred.mean.index_select(0, model.elite_index()).mean(0).select(1, 1);
+  const auto mean_rel = ((mean - torch::sin(grid).squeeze(1)).abs() / sigma(grid).squeeze(1)).max().item<double>();
+  EXPECT_LT(mean_rel, 0.5);
 }
 
 }  // namespace

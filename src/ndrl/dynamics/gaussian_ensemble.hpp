@@ -35,8 +35,10 @@ struct EnsembleConfig {
   bool truncated_init = false;
   // L2 coefficient per layer (weights only, loss += lambda_l * ||W_l||^2 / 2); one per layer.
   std::vector<double> weight_decay{2.5e-5, 5e-5, 7.5e-5, 7.5e-5, 1e-4};
-  // Rows per forward pass at inference (0 = all at once); performance only.
-  int inference_chunk = 0;
+  // Rows per forward pass at inference (0 = all at once); performance only, the results agree
+  // to float rounding. bench/ensemble_bench.cpp: 100,000 rows at once run ~4x slower than in
+  // chunks of 2k-8k rows.
+  int inference_chunk = 8192;
 
   template <class V>
   void fields(V& v) {
