@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "ndrl/envs/registry.hpp"
 #include "ndrl/envs/rollout.hpp"
 #include "ndrl/experiments/fit_model.hpp"
+#include "ndrl/experiments/registry.hpp"
 
 namespace {
 
@@ -154,6 +156,38 @@ int cmd_fit_model(const FitModelArgs& args) {
   return 0;
 }
 
+int cmd_run(const std::string& config_path, const std::string& out, const std::vector<std::string>& overrides) {
+  Config config = Config::from_file(config_path);
+  config.apply_overrides(overrides);
+  const auto dir = experiments::run_experiment(config, out);
+  std::printf("run directory: %s\n", dir.c_str());
+  return 0;
+}
+
+// Figures are drawn by the matplotlib scripts shipped in share/ndrl/tools/plot, one per
+// experiment, with Debian's python3 (another python3 may come first on PATH).
+int cmd_plot(const std::vector<std::string>& run_dirs, const std::string& out) {
+  std::string experiment;
+  for (const auto& dir : run_dirs) {
+    const auto config_file = std::filesystem::path(dir) / "config.yaml";
+    if (!std::filesystem::exists(config_file)) throw BadInput("'" + dir + "' is not a run directory (no config.yaml)");
+    const YAML::Node config = YAML::Load(read_file(config_file));
+    const std::string name = config["experiment"] ? config["experiment"].Scalar() : "fit-model";
+    if (!experiment.empty() && name != experiment)
+      throw BadInput("plot: '" + dir + "' is a " + name + " run, the others are " + experiment + " runs");
+    experiment = name;
+  }
+  const auto script = data_path("tools/plot") / (experiment + ".py");
+  if (!std::filesystem::exists(script)) throw BadInput("plot: no figures are defined for experiment '" + experiment + "'");
+  const char* python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  std::string command = std::string(python) + " '" + script.string() + "'";
+  if (!out.empty()) command += " --out '" + out + "'";
+  for (const auto& dir : run_dirs) command += " '" + dir + "'";
+  const int rc = std::system(command.c_str());
+  if (rc != 0) throw Error(ExitCode::failure, "plot: " + script.string() + " failed (status " + std::to_string(rc) + ")");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -208,6 +242,21 @@ int main(int argc, char** argv) {
   sample_cmd->add_option("--actions", sample_actions, "Replay this action CSV (t,action_0,...) instead of random actions");
   sample_cmd->add_option("--out", sample_out, "Output CSV")->required();
 
+  std::string run_config, run_out;
+  std::vector<std::string> run_overrides;
+  auto* run_cmd = app.add_subcommand(
+      "run", "Run an experiment from a config file (its `experiment:` key) into a run directory; rerunning resumes");
+  run_cmd->add_option("config", run_config, "Experiment config (YAML), e.g. configs/cartpole/transition.yaml")->required();
+  run_cmd->add_option("overrides", run_overrides, "Config overrides key=value, e.g. seed=3 eval_windows=500");
+  run_cmd->add_option("--out", run_out, "Run directory (default runs/<config name>-<seed>)");
+
+  std::vector<std::string> plot_dirs;
+  std::string plot_out;
+  auto* plot_cmd = app.add_subcommand(
+      "plot", "Draw an experiment's figures (PNG and PDF) from one or more of its run directories (several: seeds)");
+  plot_cmd->add_option("run_dirs", plot_dirs, "Run directories of one experiment")->required();
+  plot_cmd->add_option("--out", plot_out, "Figure directory (default <first run dir>/figures)");
+
   auto* doctor_cmd = app.add_subcommand(
       "doctor", "Report LibTorch, MuJoCo, the live BLAS, threads and a matmul GFLOP/s; exit 1 on the reference BLAS");
 
@@ -230,6 +279,8 @@ int main(int argc, char** argv) {
     if (*rollout_cmd) return cmd_rollout(rollout);
     if (*doctor_cmd) return cmd_doctor(threads);
     if (*fit_cmd) return cmd_fit_model(fit);
+    if (*run_cmd) return cmd_run(run_config, run_out, run_overrides);
+    if (*plot_cmd) return cmd_plot(plot_dirs, plot_out);
     if (*sample_cmd) {
       sample.actions_csv = sample_actions;
       sample.out = sample_out;

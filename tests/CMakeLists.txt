@@ -31,3 +31,6 @@ add_test(NAME e2e.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_test.sh $<TARG
 set_tests_properties(e2e.cli PROPERTIES LABELS "e2e")
 add_test(NAME e2e.fit_model_and_sample COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/fit_model_test.sh $<TARGET_FILE:ndrl>)
 set_tests_properties(e2e.fit_model_and_sample PROPERTIES LABELS "e2e")
+add_test(NAME e2e.cartpole_transition
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cartpole_transition_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
+set_tests_properties(e2e.cartpole_transition PROPERTIES LABELS "e2e")

@@ -54,6 +54,22 @@ TEST(Stats, BootstrapIntervalCoversTheTruthAndShrinksWithData) {
   EXPECT_LT(large.high - large.low, 0.5 * (small.high - small.low));  // width ~ 1/sqrt(n): 4x smaller
 }
 
+TEST(Stats, NormalQuantileInvertsTheCdf) {
+  EXPECT_NEAR(normal_quantile(0.975), 1.959963985, 1e-8);
+  EXPECT_NEAR(normal_quantile(0.5), 0.0, 1e-10);
+  EXPECT_NEAR(normal_cdf(normal_quantile(0.01)), 0.01, 1e-12);
+}
+
+// Near a zero distance the bootstrap values of a distance sit above the estimate; the
+// bias-corrected interval still contains the estimate.
+TEST(Stats, BiasCorrectedIntervalContainsTheEstimateNearZero) {
+  Rng rng(9);
+  const auto x = gaussian(200, 0, 1, 10), y = gaussian(200, 0, 1, 11);
+  const auto i = bootstrap(&wasserstein1, x, y, 500, 0.95, rng);
+  EXPECT_LE(i.low, i.estimate);
+  EXPECT_GE(i.high, i.estimate);
+}
+
 TEST(Stats, InterquartileMeanByHand) {
   EXPECT_DOUBLE_EQ(interquartile_mean({1, 2, 3, 4, 100, -100, 5, 6}), (3 + 4 + 2 + 5) / 4.0);  // middle 4 of 8
   EXPECT_DOUBLE_EQ(interquartile_mean({1, 2, 3, 4, 5}), (0.75 * 2 + 3 + 0.75 * 4) / 2.5);

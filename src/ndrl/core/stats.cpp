@@ -52,6 +52,18 @@ double energy_distance(std::vector<double> x, std::vector<double> y) {
   return std::sqrt(std::max(0.0, 2 * xy - xx - yy));
 }
 
+double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+
+double normal_quantile(double p) {
+  if (!(p > 0 && p < 1)) throw Error(ExitCode::failure, "normal_quantile needs p in (0, 1)");
+  double lo = -40, hi = 40;
+  for (int i = 0; i < 200 && hi - lo > 1e-13; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (normal_cdf(mid) < p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 Interval bootstrap(double (*statistic)(std::vector<double>, std::vector<double>), const std::vector<double>& x,
                    const std::vector<double>& y, int resamples, double level, Rng& rng) {
   Interval out;
@@ -71,8 +83,20 @@ Interval bootstrap(double (*statistic)(std::vector<double>, std::vector<double>)
     const auto hi = std::min(lo + 1, values.size() - 1);
     return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
   };
-  out.low = quantile((1 - level) / 2);
-  out.high = quantile(1 - (1 - level) / 2);
+  // Bias-corrected percentile interval (Efron's BC): a distance between two resampled samples
+  // is biased upward (duplicated points), so the plain percentile interval often excludes the
+  // estimate itself. z0 measures that shift and moves the percentiles back.
+  const auto below = static_cast<double>(std::lower_bound(values.begin(), values.end(), out.estimate) - values.begin());
+  const auto equal =
+      static_cast<double>(std::upper_bound(values.begin(), values.end(), out.estimate) - values.begin()) - below;
+  const double b = static_cast<double>(values.size());
+  const double p0 = std::clamp((below + 0.5 * equal) / b, 1.0 / (b + 1), b / (b + 1));
+  const double z0 = normal_quantile(p0), za = normal_quantile((1 - level) / 2);
+  // When nearly every resample lies above the estimate (distances near 0) the correction
+  // saturates and the interval can miss the estimate; it is then extended to include it.
+  out.low = std::min(quantile(normal_cdf(2 * z0 + za)), out.estimate);
+  out.high = std::max(quantile(normal_cdf(2 * z0 - za)), out.estimate);
+  out.bias = std::accumulate(values.begin(), values.end(), 0.0) / b - out.estimate;
   return out;
 }
 

@@ -18,12 +18,17 @@ double energy_distance(std::vector<double> x, std::vector<double> y);
 
 struct Interval {
   double estimate = 0, low = 0, high = 0;
+  double bias = 0;  // mean of the bootstrap values minus the estimate
 };
 
-// The statistic on (x, y) and its percentile bootstrap interval at `level` (e.g. 0.95): both
-// samples resampled with replacement `resamples` times from `rng`.
+// The statistic on (x, y) and its bias-corrected (BC) percentile bootstrap interval at `level`
+// (e.g. 0.95), always containing the estimate: both samples resampled with replacement
+// `resamples` times from `rng`.
 Interval bootstrap(double (*statistic)(std::vector<double>, std::vector<double>), const std::vector<double>& x,
                    const std::vector<double>& y, int resamples, double level, Rng& rng);
+
+double normal_cdf(double z);
+double normal_quantile(double p);  // inverse of normal_cdf, p in (0, 1)
 
 double mean(const std::vector<double>& x);
 double population_std(const std::vector<double>& x);

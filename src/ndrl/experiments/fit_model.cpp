@@ -155,13 +155,18 @@ std::filesystem::path model_checkpoint(const std::filesystem::path& run_dir) { r
 
 }  // namespace
 
+FitModelConfig fit_model_defaults(const std::string& env_name, const YAML::Node& env_options) {
+  const auto env = envs::make_env(env_name, env_options, 0);
+  FitModelConfig config = env->spec().family == "cartpole" ? cartpole_defaults() : mujoco_defaults();
+  config.env = env_name;
+  return config;
+}
+
 FitModelConfig resolve_fit_model_config(const YAML::Node& overrides) {
   std::string env_name = "stoch-cartpole";
   if (overrides && overrides["env"] && overrides["env"].IsScalar()) env_name = overrides["env"].Scalar();
   const YAML::Node env_options = overrides && overrides["env_options"] ? overrides["env_options"] : YAML::Node();
-  const auto env = envs::make_env(env_name, env_options, 0);
-  FitModelConfig config = env->spec().family == "cartpole" ? cartpole_defaults() : mujoco_defaults();
-  config.env = env_name;
+  FitModelConfig config = fit_model_defaults(env_name, env_options);
   ConfigReader::read(overrides, "", config);
   config.validate();
   return config;

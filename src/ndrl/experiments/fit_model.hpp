@@ -92,6 +92,9 @@ struct FitModelConfig {
   void validate() const;
 };
 
+// The paper's defaults for an env: the CartPole sizes and schedules, or the MuJoCo ones.
+FitModelConfig fit_model_defaults(const std::string& env, const YAML::Node& env_options);
+
 // The defaults of the paper's protocol for `env` (CartPole sizes and schedules, or MuJoCo's),
 // then `overrides` (a YAML map of FitModelConfig keys) on top.
 FitModelConfig resolve_fit_model_config(const YAML::Node& overrides);

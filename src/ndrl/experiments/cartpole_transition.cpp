@@ -1,0 +1,115 @@
+#include "ndrl/experiments/cartpole_transition.hpp"
+
+#include <torch/torch.h>
+
+#include "ndrl/core/config.hpp"
+#include "ndrl/core/csv.hpp"
+#include "ndrl/core/files.hpp"
+#include "ndrl/core/log.hpp"
+#include "ndrl/core/metrics.hpp"
+#include "ndrl/core/run_dir.hpp"
+#include "ndrl/core/stats.hpp"
+#include "ndrl/envs/registry.hpp"
+#include "ndrl/nn/init.hpp"
+#include "ndrl/train/windows.hpp"
+
+namespace ndrl::experiments {
+
+void CartpoleTransitionConfig::validate() const {
+  fit.validate();
+  require(fit.model == "sde", "model", fit.model, "must be sde (the experiment trains the N-ODE, then the N-SDE on it)");
+  require(eval_windows >= 2, "eval_windows", eval_windows, "must be >= 2");
+  for (int t : time_indices)
+    require(t >= 0 && t < fit.data.window, "time_indices", t, "must index a state of the window (0 .. data.window - 1)");
+  require(bootstrap_resamples >= 10, "bootstrap_resamples", bootstrap_resamples, "must be >= 10");
+  require(confidence > 0 && confidence < 1, "confidence", confidence, "must be in (0, 1)");
+  require(sample_paths >= 1 && sample_paths <= eval_windows, "sample_paths", sample_paths, "must be in [1, eval_windows]");
+}
+
+CartpoleTransitionConfig resolve_cartpole_transition_config(const YAML::Node& yaml) {
+  CartpoleTransitionConfig config;
+  const std::string env = yaml && yaml["env"] && yaml["env"].IsScalar() ? yaml["env"].Scalar() : "stoch-cartpole";
+  config.fit = fit_model_defaults(env, yaml ? yaml["env_options"] : YAML::Node());
+  config.fit.model = "sde";
+  ConfigReader::read(yaml, "", config);
+  config.validate();
+  return config;
+}
+
+void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::filesystem::path& out) {
+  c.validate();
+  const RunDir dir = RunDir::open(out, yaml_text(ConfigWriter::to_yaml(c)));
+  log_to_file(dir.file("log.txt"));
+  auto log = logger();
+  log->info("cartpole-transition on {} (seed {}) into {}", c.fit.env, c.fit.seed, out.string());
+  auto env = envs::make_env(c.fit.env, c.fit.env_options, c.fit.seed);
+  const auto& spec = env->spec();
+
+  FittedModels models(c.fit, spec);
+  const auto checkpoint = dir.checkpoints() / "models.pt";
+  if (std::filesystem::exists(checkpoint)) {
+    models.checkpoint().load(checkpoint);
+    log->info("reusing the trained models in {}", checkpoint.string());
+  } else {
+    MetricsLog metrics;
+    models.fit(*env, metrics);
+    metrics.write(dir.file("metrics.csv"));
+    models.checkpoint().save(checkpoint);
+  }
+
+  // Fresh real windows from an independent stream; every model starts from their s_0 and
+  // follows their actions.
+  Rng eval_rng = Rng::derive(c.fit.seed, "eval.windows");
+  auto eval_env = envs::make_env(c.fit.env, c.fit.env_options, Rng::derive(c.fit.seed, "eval.env").next_u64());
+  const auto real = train::collect_random_windows(*eval_env, c.eval_windows, c.fit.data.window, eval_rng);
+  const auto st = models.top->standardizer();
+  torch::NoGradGuard no_grad;
+  const auto real_std = st.obs_to_model(real.obs);  // [N, T, S], the paper's standardised units
+  const auto act_std = st.act_to_model(real.actions);
+  auto noise = nn::make_generator(Rng::derive(c.fit.seed, "eval.noise").next_u64());
+  const int T = c.fit.data.window;
+  std::vector<std::pair<std::string, at::Tensor>> paths{
+      {"real", real_std},
+      {"ode", models.ode->rollout(real_std.select(1, 0), act_std, T, c10::nullopt)},
+      {"sde", models.sde->rollout(real_std.select(1, 0), act_std, T, noise)}};
+
+  std::string paths_csv = "source,window,t";
+  for (const auto& label : spec.obs_labels) paths_csv += "," + label;
+  paths_csv += "\n";
+  for (const auto& [source, p] : paths) {
+    const auto a = p.contiguous();
+    for (int w = 0; w < c.eval_windows; ++w)
+      for (int t = 0; t < T; ++t) {
+        paths_csv += source + "," + std::to_string(w) + "," + std::to_string(t);
+        for (int d = 0; d < spec.obs_dim; ++d) paths_csv += "," + format_float(a[w][t][d].item<float>());
+        paths_csv += "\n";
+      }
+  }
+  write_file_atomic(dir.file("paths.csv"), paths_csv);
+
+  Rng boot = Rng::derive(c.fit.seed, "eval.bootstrap");
+  auto column = [&](const at::Tensor& p, int t, int d) {
+    const auto v = p.select(1, t).select(1, d).to(torch::kDouble).contiguous();
+    return std::vector<double>(v.data_ptr<double>(), v.data_ptr<double>() + v.numel());
+  };
+  std::string match = "model,dim,label,t_index,time_fraction,w1,w1_low,w1_high,w1_bootstrap_bias,energy,energy_low,energy_high\n";
+  for (std::size_t m = 1; m < paths.size(); ++m) {
+    for (int d = 0; d < spec.obs_dim; ++d) {
+      for (int t : c.time_indices) {
+        const auto x = column(real_std, t, d), y = column(paths[m].second, t, d);
+        const auto w1 = stats::bootstrap(&stats::wasserstein1, x, y, c.bootstrap_resamples, c.confidence, boot);
+        const auto en = stats::bootstrap(&stats::energy_distance, x, y, c.bootstrap_resamples, c.confidence, boot);
+        match += paths[m].first + "," + std::to_string(d) + "," + spec.obs_labels[static_cast<std::size_t>(d)] + "," +
+                 std::to_string(t) + "," + format_double(static_cast<double>(t) / (T - 1)) + "," +
+                 format_double(w1.estimate) + "," + format_double(w1.low) + "," + format_double(w1.high) + "," + format_double(w1.bias) + "," +
+                 format_double(en.estimate) + "," + format_double(en.low) + "," + format_double(en.high) + "\n";
+        log->info("{} {:<9} t={:>2}: W1 {:.4f} [{:.4f}, {:.4f}]  energy {:.4f}", paths[m].first,
+                  spec.obs_labels[static_cast<std::size_t>(d)], t, w1.estimate, w1.low, w1.high, en.estimate);
+      }
+    }
+  }
+  write_file_atomic(dir.file("distribution_match.csv"), match);
+  log->info("wrote {}, {}", dir.file("paths.csv").string(), dir.file("distribution_match.csv").string());
+}
+
+}  // namespace ndrl::experiments

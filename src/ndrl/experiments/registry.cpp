@@ -1,0 +1,42 @@
+#include "ndrl/experiments/registry.hpp"
+
+#include "ndrl/core/error.hpp"
+#include "ndrl/experiments/cartpole_transition.hpp"
+#include "ndrl/experiments/fit_model.hpp"
+
+namespace ndrl::experiments {
+
+std::vector<std::string> experiment_names() { return {"cartpole-transition", "fit-model"}; }
+
+std::filesystem::path run_experiment(const Config& config, const std::string& out) {
+  const YAML::Node& root = config.root();
+  if (!root["experiment"] || !root["experiment"].IsScalar())
+    throw BadInput("config '" + config.source() + "' names no experiment (add `experiment: NAME`; known: " +
+                   [] {
+                     std::string s;
+                     for (const auto& n : experiment_names()) s += (s.empty() ? "" : ", ") + n;
+                     return s;
+                   }() + ")");
+  const std::string name = root["experiment"].Scalar();
+  auto run_dir = [&](std::uint64_t seed) {
+    if (!out.empty()) return std::filesystem::path(out);
+    return std::filesystem::path("runs") / (std::filesystem::path(config.source()).stem().string() + "-" + std::to_string(seed));
+  };
+  if (name == "cartpole-transition") {
+    const auto c = resolve_cartpole_transition_config(root);
+    const auto dir = run_dir(c.fit.seed);
+    run_cartpole_transition(c, dir);
+    return dir;
+  }
+  if (name == "fit-model") {
+    YAML::Node rest = YAML::Clone(root);
+    rest.remove("experiment");
+    const auto c = resolve_fit_model_config(rest);
+    const auto dir = run_dir(c.seed);
+    run_fit_model(c, dir);
+    return dir;
+  }
+  throw_unknown_name("experiment", name, experiment_names());
+}
+
+}  // namespace ndrl::experiments

@@ -1,0 +1,94 @@
+"""Figures of the cartpole-transition experiment (the paper's Fig. 3a-b and Appendix A).
+
+hist_<dim>: marginals of real, N-ODE and N-SDE paths at the evaluated time indices
+(standardised units, 25 bins, densities); paths_<dim>: 50 sample paths against the real ones;
+distance: W1 to the real marginal against the time fraction (mean over the given seeds, with the
+first run's bootstrap interval when there is one seed).
+"""
+from collections import defaultdict
+import os
+
+import numpy as np
+
+from common import parse_args, plt, read_csv, save
+
+COLORS = {"real": "0.3", "ode": "tab:blue", "sde": "tab:orange", "ens": "tab:green"}
+
+
+def load_paths(run_dir):
+    rows = read_csv(os.path.join(run_dir, "paths.csv"))
+    labels = [k for k in rows[0].keys() if k not in ("source", "window", "t")]
+    by_source = defaultdict(list)
+    for r in rows:
+        by_source[r["source"]].append(r)
+    out = {}
+    for source, rs in by_source.items():
+        windows = max(int(r["window"]) for r in rs) + 1
+        T = max(int(r["t"]) for r in rs) + 1
+        arr = np.zeros((windows, T, len(labels)))
+        for r in rs:
+            arr[int(r["window"]), int(r["t"])] = [float(r[k]) for k in labels]
+        out[source] = arr
+    return labels, out
+
+
+def main():
+    args = parse_args(__doc__)
+    labels, paths = load_paths(args.run_dirs[0])
+    match = read_csv(os.path.join(args.run_dirs[0], "distribution_match.csv"))
+    t_indices = sorted({int(r["t_index"]) for r in match})
+    models = [m for m in ("ode", "sde", "ens") if m in paths]
+    T = paths["real"].shape[1]
+    dt = 0.02
+    for d, label in enumerate(labels):
+        fig, axes = plt.subplots(1, len(t_indices), figsize=(3.2 * len(t_indices), 2.8), sharey=True)
+        for ax, t in zip(np.atleast_1d(axes), t_indices):
+            values = [paths[s][:, t, d] for s in ["real"] + models]
+            bins = np.histogram_bin_edges(np.concatenate(values), bins=25)
+            for s, v in zip(["real"] + models, values):
+                ax.hist(v, bins=bins, density=True, alpha=0.45, color=COLORS[s], label=s.upper() if s != "real" else "real")
+            ax.set_title(f"T = {t + 1} ({100 * t / (T - 1):.0f}%)")
+            ax.set_xlabel(f"{label} (standardised)")
+        np.atleast_1d(axes)[0].set_ylabel("density")
+        np.atleast_1d(axes)[0].legend(fontsize=8)
+        save(fig, args.out, f"hist_{label}")
+
+        fig, axes = plt.subplots(1, len(models), figsize=(5 * len(models), 3.2), sharey=True)
+        time = np.arange(T) * dt
+        n = min(50, paths["real"].shape[0])
+        for ax, m in zip(np.atleast_1d(axes), models):
+            for w in range(n):
+                ax.plot(time, paths["real"][w, :, d], color=COLORS["real"], alpha=0.35, lw=0.8,
+                        label="real" if w == 0 else None)
+                ax.plot(time, paths[m][w, :, d], color=COLORS[m], alpha=0.5, lw=0.8,
+                        label=f"N-{m.upper()}" if w == 0 else None)
+            ax.set_title(f"{label}: real vs N-{m.upper()} ({n} paths)")
+            ax.set_xlabel("t (s)")
+            ax.legend(fontsize=8)
+        save(fig, args.out, f"paths_{label}")
+
+    # W1 against time fraction, per dimension, averaged over seeds.
+    per_seed = [read_csv(os.path.join(r, "distribution_match.csv")) for r in args.run_dirs]
+    fig, axes = plt.subplots(1, len(labels), figsize=(3.4 * len(labels), 2.8))
+    for ax, (d, label) in zip(np.atleast_1d(axes), enumerate(labels)):
+        for m in models:
+            rows = [[r for r in rs if r["model"] == m and int(r["dim"]) == d] for rs in per_seed]
+            frac = np.array([float(r["time_fraction"]) for r in rows[0]])
+            w1 = np.array([[float(r["w1"]) for r in rs] for rs in rows])
+            mean = w1.mean(0)
+            if len(per_seed) == 1:
+                low = np.maximum(0, mean - np.array([float(r["w1_low"]) for r in rows[0]]))
+                high = np.maximum(0, np.array([float(r["w1_high"]) for r in rows[0]]) - mean)
+                ax.errorbar(frac, mean, yerr=[low, high], color=COLORS[m], marker="o", capsize=3, label=f"N-{m.upper()}")
+            else:
+                ax.plot(frac, mean, color=COLORS[m], marker="o", label=f"N-{m.upper()}")
+                ax.fill_between(frac, mean - w1.std(0), mean + w1.std(0), color=COLORS[m], alpha=0.2)
+        ax.set_title(label)
+        ax.set_xlabel("fraction of the window")
+    np.atleast_1d(axes)[0].set_ylabel("W1 to the real marginal")
+    np.atleast_1d(axes)[0].legend(fontsize=8)
+    save(fig, args.out, "distance")
+
+
+if __name__ == "__main__":
+    main()
