@@ -10,6 +10,7 @@
 
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/metrics.hpp"
+#include "ndrl/nn/checkpoint.hpp"
 #include "ndrl/nn/init.hpp"
 #include "ndrl/nn/mlp.hpp"
 #include "ndrl/train/ensemble_fit.hpp"
@@ -581,6 +582,37 @@ TEST(EnsembleFit, NanLossIsAClearError) {
   cfg.max_epochs = 1;
   EnsembleTrainer trainer(model, cfg);
   EXPECT_THROW(trainer.fit_split(data, toy_data(20, gen), gen), Error);
+}
+
+// MBPO resumes mid-run: the model and the trainer's Adam state restored, the next fit matches.
+TEST(EnsembleFit, ModelAndOptimizerCheckpointResumesTheSameTraining) {
+  auto gen = nn::make_generator(22);
+  const auto data = toy_data(300, gen);
+  EnsembleFitConfig cfg;
+  cfg.batch = 64;
+  cfg.max_epochs = 2;
+  GaussianEnsemble first({2, 1, 0.0}, small_config({16}), gen);
+  EnsembleTrainer first_trainer(first, cfg);
+  first_trainer.fit(data, gen);
+  nn::Checkpoint saved;
+  saved.add("model", first);
+  saved.add("optimizer", first_trainer.optimizer());
+  const std::string bytes = saved.to_bytes();
+
+  auto other = nn::make_generator(23);
+  GaussianEnsemble second({2, 1, 0.0}, small_config({16}), other);
+  EnsembleTrainer second_trainer(second, cfg);
+  second_trainer.fit(toy_data(300, other), other);  // different weights and Adam moments
+  nn::Checkpoint restored;
+  restored.add("model", second);
+  restored.add("optimizer", second_trainer.optimizer());
+  restored.from_bytes(bytes);
+
+  auto g1 = nn::make_generator(24), g2 = nn::make_generator(24);
+  first_trainer.fit(data, g1);
+  second_trainer.fit(data, g2);
+  for (int l = 0; l < first.n_layers(); ++l) EXPECT_TRUE(torch::equal(first.weights()[l], second.weights()[l])) << l;
+  EXPECT_EQ(first.elites(), second.elites());
 }
 
 // --- (2) heteroscedastic noise is learnt ---------------------------------------------------
