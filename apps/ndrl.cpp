@@ -222,7 +222,7 @@ int main(int argc, char** argv) {
       "Collect random-policy data from an env and train a transition model as the paper does (CartPole: "
       "its windows and schedule; MuJoCo: the warm-up and first model round); writes metrics.csv and a checkpoint");
   fit_cmd->add_option("--env", fit.env, "Env name (see `ndrl envs`)")->capture_default_str();
-  fit_cmd->add_option("--model", fit.model, "ode or sde")->capture_default_str();
+  fit_cmd->add_option("--model", fit.model, "ode, sde, lode, lsde or ens")->capture_default_str();
   fit_cmd->add_option("--steps", fit.steps, "Cap every training phase at N updates (default: the paper's budget)");
   fit_cmd->add_option("--seed", fit.seed, "Seed of data, initialisation and training")->capture_default_str();
   fit_cmd->add_option("--out", fit.out, "Run directory (default runs/fit-<model>-<env>-<seed>)");

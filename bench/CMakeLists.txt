@@ -7,3 +7,11 @@ add_dependencies(bench_envs ndrl_data)
 add_executable(bench_torch torch_bench.cpp)
 target_link_libraries(bench_torch PRIVATE ndrl_torch benchmark::benchmark)
 target_precompile_headers(bench_torch REUSE_FROM ndrl_torch)
+
+add_executable(bench_ensemble ensemble_bench.cpp)
+target_link_libraries(bench_ensemble PRIVATE ndrl_torch benchmark::benchmark)
+target_precompile_headers(bench_ensemble REUSE_FROM ndrl_torch)
+
+add_executable(bench_models models_bench.cpp)
+target_link_libraries(bench_models PRIVATE ndrl_torch benchmark::benchmark)
+target_precompile_headers(bench_models REUSE_FROM ndrl_torch)

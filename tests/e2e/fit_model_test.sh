@@ -7,8 +7,9 @@ trap 'rm -rf "$tmp"' EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
-for spec in "stoch-cartpole sde data.train_windows=600 data.val_windows=200 data.gan_windows=600" \
-            "hopper-gauss-wind-no-vel ode" "swimmer-stiff sde"; do
+small="data.train_windows=600 data.val_windows=200 data.gan_windows=600 data.ensemble_transitions=2000"
+for spec in "stoch-cartpole sde $small" "hopper-gauss-wind-no-vel ode" "swimmer-stiff sde" "stoch-cartpole lode $small" \
+            "hopper-gauss-wind lsde" "stoch-cartpole ens $small" "hopper-gauss-wind-no-pos ens"; do
   set -- $spec
   env=$1 model=$2; shift 2
   out="$tmp/$env-$model"
@@ -19,8 +20,12 @@ for spec in "stoch-cartpole sde data.train_windows=600 data.val_windows=200 data
     [ -s "$out/$f" ] || fail "$env $model: $f missing or empty"
   done
   head -1 "$out/metrics.csv" | grep -qx "step,phase,metric,value" || fail "$env $model: metrics header"
-  grep -q ",ode,val_loss," "$out/metrics.csv" || fail "$env $model: no ode val_loss"
-  [ "$model" = sde ] && ! grep -q ",gan,w_distance," "$out/metrics.csv" && fail "$env $model: no gan metrics"
+  case "$model" in
+    ode|sde) grep -q ",ode,val_loss," "$out/metrics.csv" || fail "$env $model: no ode val_loss" ;;
+    lode|lsde) grep -q ",lode,val_loss," "$out/metrics.csv" || fail "$env $model: no lode val_loss" ;;
+    ens) grep -q ",ensemble,holdout_mse," "$out/metrics.csv" || fail "$env $model: no ensemble holdout_mse" ;;
+  esac
+  case "$model" in sde|lsde) grep -q ",gan,w_distance," "$out/metrics.csv" || fail "$env $model: no gan metrics" ;; esac
   if awk -F, 'NR > 1 && ($4 == "nan" || $4 == "inf" || $4 == "-inf") {bad = 1} END {exit !bad}' "$out/metrics.csv"; then
     fail "$env $model: non-finite metric"
   fi

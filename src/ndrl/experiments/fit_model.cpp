@@ -14,6 +14,7 @@
 #include "ndrl/nn/init.hpp"
 #include "ndrl/nn/normalizer.hpp"
 #include "ndrl/train/early_stopper.hpp"
+#include "ndrl/train/elbo.hpp"
 #include "ndrl/train/windows.hpp"
 
 namespace ndrl::experiments {
@@ -34,7 +35,7 @@ void OptimConfig::validate(const std::string& prefix) const {
 }
 
 void FitModelConfig::validate() const {
-  require_one_of("model", model, {"ode", "sde"});
+  require_one_of("model", model, {"ode", "sde", "lode", "lsde", "ens"});
   require_one_of("protocol", protocol, {"cartpole", "mujoco"});
   require(max_updates >= 0, "max_updates", max_updates, "must be >= 0 (0: the paper's budget)");
   data.validate("data");
@@ -44,6 +45,10 @@ void FitModelConfig::validate() const {
   sde.validate("sde");
   critic.validate("critic");
   wgan.validate("wgan");
+  lode.validate("lode");
+  lsde.validate("lsde");
+  ens.validate("ens");
+  ens_fit.validate("ens_fit");
 }
 
 namespace {
@@ -72,6 +77,8 @@ FitModelConfig cartpole_defaults() {
   c.wgan.iterations = 8000;
   c.wgan.batch = 256;
   c.wgan.critic_lr = 8e-5;
+  c.ens_fit.batch = 256;
+  c.data.ensemble_transitions = 512000;
   return c;
 }
 
@@ -83,6 +90,8 @@ FitModelConfig mujoco_defaults() {
   c.ode_optim = {1e-3, 1e-3};
   c.ode_fit.batch = 128;
   c.ode_fit.max_epochs = 500;
+  c.ens_fit.batch = 128;
+  c.data.ensemble_transitions = 5000;
   return c;
 }
 
@@ -96,7 +105,7 @@ Data collect_cartpole(envs::Env& env, const FitModelConfig& c, Rng& rng) {
   const int T = c.data.window;
   d.train = train::collect_random_windows(env, c.data.train_windows, T, rng);
   d.val = train::collect_random_windows(env, c.data.val_windows, T, rng);
-  if (c.model == "sde") d.gan = train::collect_random_windows(env, c.data.gan_windows, T, rng);
+  if (c.model == "sde" || c.model == "lsde") d.gan = train::collect_random_windows(env, c.data.gan_windows, T, rng);
   const int S = env.spec().obs_dim, A = env.spec().act_dim;
   const auto rows = torch::cat({d.train.obs, d.train.actions}, 2).reshape({-1, S + A});
   d.standardizer = nn::Standardizer::fit(rows, S, /*unbiased=*/true);
@@ -174,25 +183,54 @@ FitModelConfig resolve_fit_model_config(const YAML::Node& overrides) {
 
 FittedModels::FittedModels(const FitModelConfig& config, const envs::EnvSpec& spec) : config_(config), spec_(spec) {
   config_.validate();
-  auto init_gen = nn::make_generator(Rng::derive(config_.seed, "fit.init").next_u64());
+  const FitModelConfig& c = config_;
+  auto init_gen = nn::make_generator(Rng::derive(c.seed, "fit.init").next_u64());
   const dynamics::ModelDims dims{spec.obs_dim, spec.act_dim, spec.dt_s};
-  ode = std::make_shared<dynamics::NeuralOde>(dims, config_.ode);
-  nn::init_default(*ode, init_gen);
-  top = ode;
-  ode_opt_ = std::make_unique<torch::optim::Adam>(
-      ode->parameters(), torch::optim::AdamOptions(config_.ode_optim.lr).weight_decay(config_.ode_optim.weight_decay));
-  checkpoint_.add("ode_optimizer", *ode_opt_);
-  if (config_.model == "sde") {
-    sde = std::make_shared<dynamics::NeuralSde>(ode, config_.sde);
-    nn::init_default(*sde, init_gen);
-    top = sde;
-    critic_ = std::make_unique<dynamics::WganCritic>(spec.obs_dim, spec.act_dim, config_.data.window, config_.critic);
+  const auto ode_options = torch::optim::AdamOptions(c.ode_optim.lr).weight_decay(c.ode_optim.weight_decay);
+  const auto betas = std::make_tuple(c.wgan.beta1, c.wgan.beta2);
+  std::vector<at::Tensor> generator_params;
+  if (c.model == "ode" || c.model == "sde") {
+    ode = std::make_shared<dynamics::NeuralOde>(dims, c.ode);
+    nn::init_default(*ode, init_gen);
+    ode_opt_ = std::make_unique<torch::optim::Adam>(ode->parameters(), ode_options);
+    top = ode;
+    if (c.model == "sde") {
+      sde = std::make_shared<dynamics::NeuralSde>(ode, c.sde);
+      for (auto& child : sde->named_children())  // its own parts; the drift is initialised above
+        if (child.key() != "drift") nn::init_default(*child.value(), init_gen);
+      generator_params = sde->generator_parameters();
+      top = sde;
+    }
+  } else if (c.model == "lode" || c.model == "lsde") {
+    lode = std::make_shared<dynamics::LatentOde>(dims, c.lode);
+    nn::init_default(*lode, init_gen);
+    ode_opt_ = std::make_unique<torch::optim::Adam>(lode->parameters(), ode_options);
+    top = lode;
+    if (c.model == "lsde") {
+      lsde = std::make_shared<dynamics::LatentSde>(lode, c.lsde);
+      lsde->init_generator(init_gen);
+      generator_params = lsde->generator_parameters();
+      top = lsde;
+    }
+  } else {
+    ens = std::make_shared<dynamics::GaussianEnsemble>(dims, c.ens, init_gen);
+    auto fit_config = c.ens_fit;
+    if (c.max_updates > 0) {  // --steps caps the updates: epochs of ceil(n_train / batch) batches
+      const double n_train = c.data.ensemble_transitions * (1 - c.ens_fit.holdout_ratio);
+      const int per_epoch = std::max(1, static_cast<int>(std::ceil(n_train / c.ens_fit.batch)));
+      fit_config.max_epochs = std::max(1, c.max_updates / per_epoch);
+    }
+    ens_trainer_ = std::make_unique<train::EnsembleTrainer>(*ens, fit_config);
+    checkpoint_.add("ensemble_optimizer", ens_trainer_->optimizer());
+    top = ens;
+  }
+  if (ode_opt_) checkpoint_.add("ode_optimizer", *ode_opt_);
+  if (!generator_params.empty()) {
+    critic_ = std::make_unique<dynamics::WganCritic>(spec.obs_dim, spec.act_dim, c.data.window, c.critic);
     nn::init_default(**critic_, init_gen);
-    const auto betas = std::make_tuple(config_.wgan.beta1, config_.wgan.beta2);
-    g_opt_ = std::make_unique<torch::optim::Adam>(sde->generator_parameters(),
-                                                  torch::optim::AdamOptions(config_.wgan.generator_lr).betas(betas));
+    g_opt_ = std::make_unique<torch::optim::Adam>(generator_params, torch::optim::AdamOptions(c.wgan.generator_lr).betas(betas));
     d_opt_ = std::make_unique<torch::optim::Adam>((*critic_)->parameters(),
-                                                  torch::optim::AdamOptions(config_.wgan.critic_lr).betas(betas));
+                                                  torch::optim::AdamOptions(c.wgan.critic_lr).betas(betas));
     checkpoint_.add("critic", **critic_);
     checkpoint_.add("generator_optimizer", *g_opt_);
     checkpoint_.add("critic_optimizer", *d_opt_);
@@ -207,38 +245,59 @@ void FittedModels::fit(envs::Env& env, MetricsLog& metrics) {
   auto log = logger();
   Rng data_rng = Rng::derive(c.seed, "fit.data");
   auto train_gen = nn::make_generator(Rng::derive(c.seed, "fit.train").next_u64());
+
+  if (ens) {  // MBPO-style: transitions from one continuous random-policy sampler
+    const auto t = train::collect_random_transitions(env, c.data.ensemble_transitions, data_rng);
+    const auto data = dynamics::make_ensemble_data(t.obs, t.actions, t.rewards, t.next_obs);
+    const auto report = ens_trainer_->fit(data, train_gen, &metrics, "ensemble");
+    log->info("ensemble: {} transitions, {} epochs, {} updates, train loss {:.5g}", data.size(), report.epochs,
+              report.updates, report.last_train_loss);
+    return;
+  }
+
   const Data data = c.protocol == "cartpole" ? collect_cartpole(env, c, data_rng) : collect_mujoco(env, c, data_rng);
   log->info("data: {} train, {} validation windows of {} states", data.train.size(), data.val.size(), c.data.window);
-  ode->set_standardizer(data.standardizer);
-  if (sde) sde->set_standardizer(data.standardizer);
+  top->set_standardizer(data.standardizer);
+  if (ode) ode->set_standardizer(data.standardizer);
+  if (lode) lode->set_standardizer(data.standardizer);
   const auto train_w = to_model(data.train, data.standardizer);
   const auto val_w = to_model(data.val, data.standardizer);
 
   train::FitConfig fit = c.ode_fit;
   if (c.max_updates > 0) fit.max_updates = fit.max_updates > 0 ? std::min(fit.max_updates, c.max_updates) : c.max_updates;
   const int patience = fit.early_stopping ? train::ode_patience(0) : 1;
-  const auto ode_report =
-      train::fit_windows(*ode, *ode_opt_, train::rollout_mse_loss(*ode), train_w, val_w, fit, patience, train_gen,
-                         &metrics, "ode");
-  log->info("ode: {} model epochs, {} updates, stop: {}, train {:.6g}, validation {:.6g}", ode_report.epochs,
-            ode_report.updates, ode_report.stop_reason, ode_report.last_train, ode_report.last_val);
-  if (!sde) return;
+  torch::nn::Module& drift = ode ? static_cast<torch::nn::Module&>(*ode) : static_cast<torch::nn::Module&>(*lode);
+  const train::LossFn loss = ode ? train::rollout_mse_loss(*ode) : train::elbo_loss(*lode, train_gen);
+  const auto report = train::fit_windows(drift, *ode_opt_, loss, train_w, val_w, fit, patience, train_gen, &metrics,
+                                         ode ? "ode" : "lode");
+  log->info("{}: {} model epochs, {} updates, stop: {}, train {:.6g}, validation {:.6g}", ode ? "ode" : "lode",
+            report.epochs, report.updates, report.stop_reason, report.last_train, report.last_val);
+  if (!sde && !lsde) return;
 
-  for (auto& p : ode->parameters()) p.requires_grad_(false);  // the drift is frozen for the GAN
-  if (c.sde.clip) {
+  const train::WindowSet gan_w = c.protocol == "cartpole" ? to_model(data.gan, data.standardizer) : train_w;
+  for (auto& p : drift.parameters()) p.requires_grad_(false);  // the drift is frozen for the GAN
+  fit_gan(*top, train_w, gan_w, metrics, train_gen);
+  for (auto& p : drift.parameters()) p.requires_grad_(true);
+}
+
+void FittedModels::fit_gan(dynamics::TransitionModel& model, const train::WindowSet& train_w,
+                           const train::WindowSet& gan_w, MetricsLog& metrics, at::Generator& gen) {
+  const FitModelConfig& c = config_;
+  const bool clip = sde ? c.sde.clip : c.lsde.clip;
+  if (clip) {  // the per-feature range of the normalised training observations
     const auto flat = train_w.obs.reshape({-1, spec_.obs_dim});
-    sde->set_clip_bounds(std::get<0>(flat.min(0)), std::get<0>(flat.max(0)));
+    const auto low = std::get<0>(flat.min(0)), high = std::get<0>(flat.max(0));
+    if (sde) sde->set_clip_bounds(low, high);
+    if (lsde) lsde->set_clip_bounds(low, high);
   }
   // CartPole: an endlessly reshuffled pass over a separate GAN dataset; MuJoCo: a random
   // batch without replacement from the training windows.
-  const train::WindowSet gan_w = c.protocol == "cartpole" ? to_model(data.gan, data.standardizer) : train_w;
   at::Tensor order;
   std::int64_t cursor = 0;
   const train::BatchSource source = [&](int batch) {
-    if (c.protocol == "mujoco")
-      return gan_w.index(torch::randperm(gan_w.size(), train_gen, torch::kLong).slice(0, 0, batch));
+    if (c.protocol == "mujoco") return gan_w.index(torch::randperm(gan_w.size(), gen, torch::kLong).slice(0, 0, batch));
     if (!order.defined() || cursor >= gan_w.size()) {
-      order = torch::randperm(gan_w.size(), train_gen, torch::kLong);
+      order = torch::randperm(gan_w.size(), gen, torch::kLong);
       cursor = 0;
     }
     const auto rows = order.slice(0, cursor, std::min<std::int64_t>(cursor + batch, gan_w.size()));
@@ -246,11 +305,9 @@ void FittedModels::fit(envs::Env& env, MetricsLog& metrics) {
     return gan_w.index(rows);
   };
   const int iterations = capped(c.wgan.iterations, c.max_updates);
-  const auto gan = train::train_wgan(*sde, *critic_, *g_opt_, *d_opt_, source, iterations, c.wgan, train_gen, &metrics,
-                                     "gan");
-  log->info("gan: {} iterations, critic {:.5g}, generator {:.5g}, gp {:.4g}, W {:.5g}", gan.iterations,
-            gan.critic_loss, gan.generator_loss, gan.gradient_penalty, gan.w_distance);
-  for (auto& p : ode->parameters()) p.requires_grad_(true);
+  const auto gan = train::train_wgan(model, *critic_, *g_opt_, *d_opt_, source, iterations, c.wgan, gen, &metrics, "gan");
+  logger()->info("gan: {} iterations, critic {:.5g}, generator {:.5g}, gp {:.4g}, W {:.5g}", gan.iterations,
+                 gan.critic_loss, gan.generator_loss, gan.gradient_penalty, gan.w_distance);
 }
 
 void run_fit_model(const FitModelConfig& c, const std::filesystem::path& out) {

@@ -14,10 +14,14 @@
 
 #include "ndrl/core/metrics.hpp"
 #include "ndrl/dynamics/critic.hpp"
+#include "ndrl/dynamics/gaussian_ensemble.hpp"
+#include "ndrl/dynamics/latent_ode.hpp"
+#include "ndrl/dynamics/latent_sde.hpp"
 #include "ndrl/dynamics/neural_ode.hpp"
 #include "ndrl/dynamics/neural_sde.hpp"
 #include "ndrl/envs/env.hpp"
 #include "ndrl/nn/checkpoint.hpp"
+#include "ndrl/train/ensemble_fit.hpp"
 #include "ndrl/train/fit.hpp"
 #include "ndrl/train/wgan.hpp"
 
@@ -33,6 +37,9 @@ struct DataConfig {
   // MuJoCo (mujoco-pipeline.md §1, §2.3): warm-up steps cut into windows.
   int warmup_train_steps = 1500;
   int warmup_val_steps = 1000;
+  // The ensemble's transitions from one continuous random-policy sampler (CartPole 512,000 as
+  // envs-and-cartpole.md §6; MuJoCo 5,000, MBPO's exploration budget).
+  int ensemble_transitions = 512000;
 
   template <class V>
   void fields(V& v) {
@@ -42,6 +49,7 @@ struct DataConfig {
     v("gan_windows", gan_windows);
     v("warmup_train_steps", warmup_train_steps);
     v("warmup_val_steps", warmup_val_steps);
+    v("ensemble_transitions", ensemble_transitions);
   }
   void validate(const std::string& prefix) const;
 };
@@ -61,7 +69,7 @@ struct OptimConfig {
 struct FitModelConfig {
   std::string env = "stoch-cartpole";
   YAML::Node env_options;  // the env's own keys (e.g. fluid_density), checked by the env
-  std::string model = "ode";  // ode | sde
+  std::string model = "ode";  // ode | sde | lode | lsde | ens
   std::string protocol = "cartpole";  // cartpole | mujoco: data and schedule of the paper's two experiments
   std::uint64_t seed = 0;
   int max_updates = 0;  // cap on every training phase's updates (0: the paper's budget)
@@ -72,6 +80,10 @@ struct FitModelConfig {
   dynamics::NeuralSdeConfig sde;
   dynamics::CriticConfig critic;
   train::WganConfig wgan;
+  dynamics::LatentOdeConfig lode;
+  dynamics::LatentSdeConfig lsde;
+  dynamics::EnsembleConfig ens;
+  train::EnsembleFitConfig ens_fit;
 
   template <class V>
   void fields(V& v) {
@@ -88,6 +100,10 @@ struct FitModelConfig {
     v("sde", sde);
     v("critic", critic);
     v("wgan", wgan);
+    v("lode", lode);
+    v("lsde", lsde);
+    v("ens", ens);
+    v("ens_fit", ens_fit);
   }
   void validate() const;
 };
@@ -109,15 +125,23 @@ class FittedModels {
   void fit(envs::Env& env, MetricsLog& metrics);
   nn::Checkpoint& checkpoint() { return checkpoint_; }
 
+  // The models the configured kind needs: sde holds ode as its drift, lsde holds lode.
   std::shared_ptr<dynamics::NeuralOde> ode;
-  std::shared_ptr<dynamics::NeuralSde> sde;         // model = sde only
-  std::shared_ptr<dynamics::TransitionModel> top;  // the configured model (sde holds the ode as its drift)
+  std::shared_ptr<dynamics::NeuralSde> sde;
+  std::shared_ptr<dynamics::LatentOde> lode;
+  std::shared_ptr<dynamics::LatentSde> lsde;
+  std::shared_ptr<dynamics::GaussianEnsemble> ens;
+  std::shared_ptr<dynamics::TransitionModel> top;  // the configured model
 
  private:
+  void fit_gan(dynamics::TransitionModel& model, const train::WindowSet& train_w, const train::WindowSet& gan_w,
+               MetricsLog& metrics, at::Generator& gen);
+
   FitModelConfig config_;
   envs::EnvSpec spec_;
   std::unique_ptr<torch::optim::Adam> ode_opt_, g_opt_, d_opt_;
   std::unique_ptr<dynamics::WganCritic> critic_;
+  std::unique_ptr<train::EnsembleTrainer> ens_trainer_;
   nn::Checkpoint checkpoint_;
 };
 

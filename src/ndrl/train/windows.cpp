@@ -47,6 +47,31 @@ WindowSet collect_random_windows(envs::Env& env, int n, int length, Rng& rng) {
   return {obs, act};
 }
 
+Transitions collect_random_transitions(envs::Env& env, int n, Rng& rng) {
+  const auto& spec = env.spec();
+  const int S = spec.obs_dim, A = spec.act_dim;
+  Transitions t{torch::empty({n, S}), torch::empty({n, A}), torch::empty({n}), torch::empty({n, S})};
+  auto obs_a = t.obs.accessor<float, 2>(), act_a = t.actions.accessor<float, 2>(), next_a = t.next_obs.accessor<float, 2>();
+  auto rew_a = t.rewards.accessor<float, 1>();
+  envs::Obs obs = env.reset();
+  envs::Action a(static_cast<std::size_t>(A));
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < A; ++j) {
+      const auto u = static_cast<std::size_t>(j);
+      a[u] = static_cast<float>(rng.uniform(spec.act_low[u], spec.act_high[u]));
+      act_a[i][j] = a[u];
+    }
+    const auto r = env.step(a);
+    for (int j = 0; j < S; ++j) {
+      obs_a[i][j] = obs[static_cast<std::size_t>(j)];
+      next_a[i][j] = r.obs[static_cast<std::size_t>(j)];
+    }
+    rew_a[i] = static_cast<float>(r.reward);
+    obs = (r.terminated || r.truncated) ? env.reset() : r.obs;
+  }
+  return t;
+}
+
 std::vector<std::pair<std::vector<envs::Obs>, std::vector<envs::Action>>> cut_episode(const Episode& ep, int T,
                                                                                      bool* has_tail) {
   std::vector<std::pair<std::vector<envs::Obs>, std::vector<envs::Action>>> windows;

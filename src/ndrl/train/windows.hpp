@@ -40,6 +40,13 @@ struct Episode {
 // action is appended to every episode).
 WindowSet collect_random_windows(envs::Env& env, int n, int length, Rng& rng);
 
+// Transitions of one continuous uniform-random-policy sampler, reset on termination or
+// truncation: obs, actions, rewards [N], next_obs.
+struct Transitions {
+  at::Tensor obs, actions, rewards, next_obs;
+};
+Transitions collect_random_transitions(envs::Env& env, int n, Rng& rng);
+
 // The MuJoCo cutting of one episode: consecutive blocks of T (obs o_kT.., actions a_kT..), and,
 // when L mod T != 0 and L >= T, a tail window o_{L-T}..o_{L-1}. `tail` gets the tail window.
 std::vector<std::pair<std::vector<envs::Obs>, std::vector<envs::Action>>> cut_episode(const Episode& ep, int T,
