@@ -19,9 +19,10 @@ gtest_discover_tests(ndrl_unit_tests DISCOVERY_TIMEOUT 60)
 file(GLOB NDRL_TORCH_TEST_SOURCES CONFIGURE_DEPENDS
   nn/*_test.cpp dynamics/*_test.cpp train/*_test.cpp agents/*_test.cpp experiments/*_test.cpp)
 add_executable(ndrl_torch_tests
+  torch_test_main.cpp
   envs/task_fns_test.cpp
   ${NDRL_TORCH_TEST_SOURCES})
-target_link_libraries(ndrl_torch_tests PRIVATE ndrl_torch GTest::gtest_main)
+target_link_libraries(ndrl_torch_tests PRIVATE ndrl_torch GTest::gtest)
 target_precompile_headers(ndrl_torch_tests REUSE_FROM ndrl_torch)
 add_dependencies(ndrl_torch_tests ndrl_data)
 gtest_discover_tests(ndrl_torch_tests DISCOVERY_TIMEOUT 120)
