@@ -7,6 +7,7 @@ data:
   train_windows: 5120
   val_windows: 1280
   gan_windows: 10240
+  ensemble_transitions: 51200
 ode_fit:
   max_epochs: 60
   val_every: 10

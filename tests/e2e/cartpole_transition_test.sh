@@ -7,15 +7,16 @@ trap 'rm -rf "$tmp"' EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 args=(data.train_windows=300 data.val_windows=100 data.gan_windows=300 ode_fit.max_epochs=3 ode_fit.val_every=1
-      wgan.iterations=20 eval_windows=40 bootstrap_resamples=20 sample_paths=10)
+      wgan.iterations=20 eval_windows=40 bootstrap_resamples=20 sample_paths=10 data.ensemble_transitions=2000
+      ens_fit.max_epochs=3)
 if ! "$ndrl" run "$root/configs/cartpole/transition.yaml" --out "$tmp/run" "${args[@]}" >"$tmp/log" 2>&1; then
   fail "run:"; cat "$tmp/log"
 fi
-for f in config.yaml log.txt metrics.csv checkpoints/models.pt paths.csv distribution_match.csv; do
+for f in config.yaml log.txt metrics.csv checkpoints/models.pt checkpoints/ensemble.pt paths.csv distribution_match.csv; do
   [ -s "$tmp/run/$f" ] || fail "$f missing or empty"
 done
 rows=$(($(wc -l <"$tmp/run/distribution_match.csv") - 1))
-[ "$rows" -eq 40 ] || fail "distribution_match.csv has $rows rows, want 2 models x 4 dims x 5 times"
+[ "$rows" -eq 60 ] || fail "distribution_match.csv has $rows rows, want 3 models x 4 dims x 5 times"
 # Intervals contain the estimates; distances are non-negative.
 awk -F, 'NR > 1 && !($7 <= $6 && $6 <= $8 && $6 >= 0 && $11 <= $10 && $10 <= $12) {bad = 1} END {exit bad}' \
   "$tmp/run/distribution_match.csv" || fail "an interval misses its estimate"

@@ -23,6 +23,7 @@ void CartpoleTransitionConfig::validate() const {
     require(t >= 0 && t < fit.data.window, "time_indices", t, "must index a state of the window (0 .. data.window - 1)");
   require(bootstrap_resamples >= 10, "bootstrap_resamples", bootstrap_resamples, "must be >= 10");
   require(confidence > 0 && confidence < 1, "confidence", confidence, "must be in (0, 1)");
+  require_one_of("ensemble_sampling", ensemble_sampling, {"elite_mean", "gaussian"});
   require(sample_paths >= 1 && sample_paths <= eval_windows, "sample_paths", sample_paths, "must be in [1, eval_windows]");
 }
 
@@ -45,16 +46,28 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
   auto env = envs::make_env(c.fit.env, c.fit.env_options, c.fit.seed);
   const auto& spec = env->spec();
 
-  FittedModels models(c.fit, spec);
-  const auto checkpoint = dir.checkpoints() / "models.pt";
-  if (std::filesystem::exists(checkpoint)) {
-    models.checkpoint().load(checkpoint);
-    log->info("reusing the trained models in {}", checkpoint.string());
-  } else {
-    MetricsLog metrics;
+  // Each trained model is checkpointed as soon as it is done, so a rerun resumes after it.
+  MetricsLog metrics;
+  if (std::filesystem::exists(dir.file("metrics.csv"))) metrics = MetricsLog::read(dir.file("metrics.csv"));
+  auto train_or_load = [&](FittedModels& models, const std::string& file) {
+    const auto path = dir.checkpoints() / file;
+    if (std::filesystem::exists(path)) {
+      models.checkpoint().load(path);
+      log->info("reusing the trained models in {}", path.string());
+      return;
+    }
     models.fit(*env, metrics);
     metrics.write(dir.file("metrics.csv"));
-    models.checkpoint().save(checkpoint);
+    models.checkpoint().save(path);
+  };
+  FittedModels models(c.fit, spec);
+  train_or_load(models, "models.pt");
+  FitModelConfig ens_config = c.fit;
+  ens_config.model = "ens";
+  std::unique_ptr<FittedModels> ensemble;
+  if (c.ensemble) {
+    ensemble = std::make_unique<FittedModels>(ens_config, spec);
+    train_or_load(*ensemble, "ensemble.pt");
   }
 
   // Fresh real windows from an independent stream; every model starts from their s_0 and
@@ -72,6 +85,19 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
       {"real", real_std},
       {"ode", models.ode->rollout(real_std.select(1, 0), act_std, T, c10::nullopt)},
       {"sde", models.sde->rollout(real_std.select(1, 0), act_std, T, noise)}};
+  if (ensemble) {  // the ensemble works in raw units; its paths are standardised like the others
+    auto& ens = *ensemble->ens;
+    std::vector<at::Tensor> steps{real.obs.select(1, 0)};
+    for (int t = 0; t + 1 < T; ++t) {
+      const auto& s = steps.back();
+      const auto a = real.actions.select(1, t);
+      steps.push_back(c.ensemble_sampling == "gaussian" ? ens.sample_elite_gaussian(s, a, noise).next_obs
+                                                        : ens.random_elite_mean(s, a, noise).next_obs);
+    }
+    auto ens_std = st.obs_to_model(torch::stack(steps, 1));
+    ens_std.select(1, 0).copy_(real_std.select(1, 0));  // t = 0 is the real state itself
+    paths.emplace_back("ens", ens_std);
+  }
 
   std::string paths_csv = "source,window,t";
   for (const auto& label : spec.obs_labels) paths_csv += "," + label;

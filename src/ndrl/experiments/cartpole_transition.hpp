@@ -1,5 +1,5 @@
-// Experiment `cartpole-transition` (the paper's Fig. 3a-b and Appendix A): train an N-ODE and
-// an N-SDE on the stochastic CartPole, then compare their open-loop rollouts with real ones
+// Experiment `cartpole-transition` (the paper's Fig. 3a-b and Appendix A): train an N-ODE, an
+// N-SDE and a Gaussian ensemble on the stochastic CartPole, then compare their open-loop rollouts with real ones
 // under the same initial states and action sequences, dimension by dimension.
 #pragma once
 
@@ -18,6 +18,10 @@ struct CartpoleTransitionConfig {
   int bootstrap_resamples = 1000;
   double confidence = 0.95;
   int sample_paths = 50;  // paths drawn per figure panel (the paper shows 50)
+  bool ensemble = true;   // also train and compare the Gaussian ensemble
+  // elite_mean: per step the mean of a uniformly drawn elite (the code's det_trans for CartPole,
+  // envs-and-cartpole.md §6); gaussian: a draw from that elite's Gaussian (MBPO's rollouts).
+  std::string ensemble_sampling = "elite_mean";
 
   template <class V>
   void fields(V& v) {
@@ -28,6 +32,8 @@ struct CartpoleTransitionConfig {
     v("bootstrap_resamples", bootstrap_resamples);
     v("confidence", confidence);
     v("sample_paths", sample_paths);
+    v("ensemble", ensemble);
+    v("ensemble_sampling", ensemble_sampling);
   }
   void validate() const;
 };
