@@ -7,9 +7,11 @@ data:
   train_windows: 5120
   val_windows: 1280
   gan_windows: 10240
-  ensemble_transitions: 51200
+  ensemble_transitions: 25600
 ode_fit:
   max_epochs: 60
   val_every: 10
 wgan:
   iterations: 1500
+ens_fit:
+  max_epochs: 30
