@@ -1,12 +1,13 @@
 #include "ndrl/experiments/registry.hpp"
 
 #include "ndrl/core/error.hpp"
+#include "ndrl/experiments/cartpole_policy_in_model.hpp"
 #include "ndrl/experiments/cartpole_transition.hpp"
 #include "ndrl/experiments/fit_model.hpp"
 
 namespace ndrl::experiments {
 
-std::vector<std::string> experiment_names() { return {"cartpole-transition", "fit-model"}; }
+std::vector<std::string> experiment_names() { return {"cartpole-transition", "cartpole-policy-in-model", "fit-model"}; }
 
 std::filesystem::path run_experiment(const Config& config, const std::string& out) {
   const YAML::Node& root = config.root();
@@ -26,6 +27,12 @@ std::filesystem::path run_experiment(const Config& config, const std::string& ou
     const auto c = resolve_cartpole_transition_config(root);
     const auto dir = run_dir(c.fit.seed);
     run_cartpole_transition(c, dir);
+    return dir;
+  }
+  if (name == "cartpole-policy-in-model") {
+    const auto c = resolve_cartpole_policy_in_model_config(root);
+    const auto dir = run_dir(c.fit.seed);
+    run_cartpole_policy_in_model(c, dir);
     return dir;
   }
   if (name == "fit-model") {

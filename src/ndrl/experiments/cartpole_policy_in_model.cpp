@@ -1,0 +1,137 @@
+#include "ndrl/experiments/cartpole_policy_in_model.hpp"
+
+#include <torch/torch.h>
+
+#include <sstream>
+
+#include "ndrl/core/config.hpp"
+#include "ndrl/core/csv.hpp"
+#include "ndrl/core/files.hpp"
+#include "ndrl/core/log.hpp"
+#include "ndrl/core/metrics.hpp"
+#include "ndrl/core/run_dir.hpp"
+#include "ndrl/dynamics/learned_env.hpp"
+#include "ndrl/envs/registry.hpp"
+
+namespace ndrl::experiments {
+
+void CartpolePolicyInModelConfig::validate() const {
+  fit.validate();
+  require(fit.model == "sde", "model", fit.model, "must be sde (the N-ODE is trained first, then the N-SDE on it)");
+  require(!policies.empty(), "policies", "[]", "must name at least one of oracle, ode, sde, ens");
+  for (const auto& p : policies) require_one_of("policies", p, {"oracle", "ode", "sde", "ens"});
+  require_one_of("ensemble_sampling", ensemble_sampling, {"gaussian", "mean"});
+  sac.validate("sac");
+  loop.validate("loop");
+}
+
+CartpolePolicyInModelConfig resolve_cartpole_policy_in_model_config(const YAML::Node& yaml) {
+  CartpolePolicyInModelConfig config;
+  const std::string env = yaml && yaml["env"] && yaml["env"].IsScalar() ? yaml["env"].Scalar() : "stoch-cartpole";
+  config.fit = fit_model_defaults(env, yaml ? yaml["env_options"] : YAML::Node());
+  config.fit.model = "sde";
+  ConfigReader::read(yaml, "", config);
+  config.loop.seed = config.fit.seed;  // one seed for the whole run
+  config.validate();
+  return config;
+}
+
+void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const std::filesystem::path& out) {
+  c.validate();
+  const RunDir dir = RunDir::open(out, yaml_text(ConfigWriter::to_yaml(c)));
+  log_to_file(dir.file("log.txt"));
+  auto log = logger();
+  log->info("cartpole-policy-in-model on {} (seed {}) into {}", c.fit.env, c.fit.seed, out.string());
+  auto env = envs::make_env(c.fit.env, c.fit.env_options, c.fit.seed);
+  const auto& spec = env->spec();
+
+  MetricsLog metrics;
+  if (std::filesystem::exists(dir.file("metrics.csv"))) metrics = MetricsLog::read(dir.file("metrics.csv"));
+  const std::filesystem::path model_dir = c.models_from.empty() ? dir.checkpoints() : std::filesystem::path(c.models_from) / "checkpoints";
+  auto train_or_load = [&](FittedModels& models, const std::string& file) {
+    const auto path = model_dir / file;
+    if (std::filesystem::exists(path)) {
+      models.checkpoint().load(path);
+      log->info("using the trained models in {}", path.string());
+      return;
+    }
+    if (!c.models_from.empty()) throw BadInput("models_from: '" + path.string() + "' does not exist");
+    models.fit(*env, metrics);
+    metrics.write(dir.file("metrics.csv"));
+    models.checkpoint().save(path);
+  };
+  std::unique_ptr<FittedModels> models, ensemble;
+  for (const auto& p : c.policies) {
+    if ((p == "ode" || p == "sde") && !models) {
+      models = std::make_unique<FittedModels>(c.fit, spec);
+      train_or_load(*models, "models.pt");
+    }
+    if (p == "ens" && !ensemble) {
+      FitModelConfig ens_config = c.fit;
+      ens_config.model = "ens";
+      ensemble = std::make_unique<FittedModels>(ens_config, spec);
+      train_or_load(*ensemble, "ensemble.pt");
+    }
+  }
+
+  const std::uint64_t seed = c.fit.seed;
+  std::string returns_csv = "policy,episode,return,length,seed\n";
+  std::string summary_csv = "policy,mean_return,std_return,episodes,env_steps,updates\n";
+  for (std::size_t i = 0; i < c.policies.size(); ++i) {
+    const std::string& policy = c.policies[i];
+    const auto agent_file = dir.checkpoints() / ("sac-" + policy + ".pt");
+    const auto result_file = dir.checkpoints() / ("returns-" + policy + ".csv");
+    if (std::filesystem::exists(agent_file) && std::filesystem::exists(result_file)) {
+      log->info("policy {}: reusing the finished result in {}", policy, result_file.string());
+    } else {
+      const std::uint64_t policy_seed = Rng::derive(seed, "policy." + policy).next_u64();
+      std::unique_ptr<envs::Env> train_env;
+      auto real_for_resets = envs::make_env(c.fit.env, c.fit.env_options, policy_seed);
+      if (policy == "oracle") {
+        train_env = std::move(real_for_resets);
+      } else {
+        std::shared_ptr<dynamics::TransitionModel> model =
+            policy == "ode" ? std::static_pointer_cast<dynamics::TransitionModel>(models->ode)
+            : policy == "sde" ? std::static_pointer_cast<dynamics::TransitionModel>(models->sde)
+                              : std::static_pointer_cast<dynamics::TransitionModel>(ensemble->ens);
+        const bool sample = policy == "sde" || (policy == "ens" && c.ensemble_sampling == "gaussian");
+        train_env = std::make_unique<dynamics::LearnedEnv>(std::move(real_for_resets), model, envs::TaskOptions{},
+                                                           sample, policy_seed);
+      }
+      auto eval_env = envs::make_env(c.fit.env, c.fit.env_options, Rng::derive(seed, "eval." + policy).next_u64());
+      agents::Sac agent(agents::SacDims::from_env(spec), c.sac, Rng::derive(seed, "sac.init." + policy).next_u64());
+      auto loop = c.loop;
+      loop.seed = Rng::derive(seed, "sac.loop." + policy).next_u64();
+      MetricsLog policy_metrics;
+      log->info("policy {}: SAC in {} (up to {} episodes)", policy, train_env->spec().name, loop.n_episodes + 1);
+      const auto result = agents::train_sac_cartpole(agent, *train_env, *eval_env, loop, &policy_metrics);
+      for (const auto& row : policy_metrics.rows()) metrics.add(row.step, "sac-" + policy + "." + row.phase, row.metric, row.value);
+      metrics.write(dir.file("metrics.csv"));
+      std::string rows;
+      for (std::size_t e = 0; e < result.final_eval.returns.size(); ++e)
+        rows += policy + "," + std::to_string(e) + "," + format_double(result.final_eval.returns[e]) + "," +
+                std::to_string(result.final_eval.lengths[e]) + "," + std::to_string(seed) + "\n";
+      rows += "#summary," + format_double(result.final_eval.mean_return) + "," + format_double(result.final_eval.std_return) +
+              "," + std::to_string(result.final_eval.returns.size()) + "," + std::to_string(result.env_steps) + "," +
+              std::to_string(result.updates) + "\n";
+      agent.save(agent_file);
+      write_file_atomic(result_file, rows);
+      log->info("policy {}: {} training steps, real-env return {:.1f} +- {:.1f} over {} episodes", policy,
+                result.env_steps, result.final_eval.mean_return, result.final_eval.std_return,
+                result.final_eval.returns.size());
+    }
+    std::istringstream in(read_file(result_file));
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.rfind("#summary,", 0) == 0)
+        summary_csv += policy + "," + line.substr(9) + "\n";
+      else
+        returns_csv += line + "\n";
+    }
+  }
+  write_file_atomic(dir.file("returns.csv"), returns_csv);
+  write_file_atomic(dir.file("summary.csv"), summary_csv);
+  log->info("wrote {} and {}", dir.file("returns.csv").string(), dir.file("summary.csv").string());
+}
+
+}  // namespace ndrl::experiments
