@@ -131,8 +131,9 @@ Sac::Sac(SacDims dims, const SacConfig& config, std::uint64_t init_seed) : dims_
   log_alpha_ =
       temperature_->register_parameter("log_alpha", torch::full({1}, std::log(config_.alpha)), config_.auto_alpha);
   actor_params_ = actor_->parameters();
+  critic_params_ = critic_->parameters();
   actor_optim_ = std::make_unique<torch::optim::Adam>(actor_params_, torch::optim::AdamOptions(config_.lr));
-  critic_optim_ = std::make_unique<torch::optim::Adam>(critic_->parameters(), torch::optim::AdamOptions(config_.lr));
+  critic_optim_ = std::make_unique<torch::optim::Adam>(critic_params_, torch::optim::AdamOptions(config_.lr));
   if (config_.auto_alpha)
     alpha_optim_ =
         std::make_unique<torch::optim::Adam>(std::vector<at::Tensor>{log_alpha_}, torch::optim::AdamOptions(config_.lr));
@@ -161,6 +162,14 @@ at::Tensor Sac::q_min(const at::Tensor& obs, const at::Tensor& action) {
 }
 
 namespace {
+
+// One optimiser step on `loss` with respect to `params` alone: any other parameter the loss
+// reaches (the critics, from the actor loss) gets no gradient, and nothing accumulates.
+void descend(const at::Tensor& loss, const std::vector<at::Tensor>& params, torch::optim::Optimizer& optimizer) {
+  const auto grads = torch::autograd::grad({loss}, params);
+  for (std::size_t i = 0; i < params.size(); ++i) params[i].mutable_grad() = grads[i];
+  optimizer.step();
+}
 
 double checked(double value, const char* what) {
   if (!std::isfinite(value))
@@ -197,9 +206,7 @@ SacLosses Sac::update(const ReplayBatch& batch, at::Generator& gen) {
     out.q2_loss = per_net[1].item<double>();
     out.critic_loss = checked(out.q1_loss + out.q2_loss, "critic loss");
   }
-  critic_optim_->zero_grad();
-  critic_loss.backward();
-  critic_optim_->step();
+  descend(critic_loss, critic_params_, *critic_optim_);
 
   // Policy loss J_pi (Eq. 9) with the reparameterised a~ = f(eps; s) (Eq. 8) and the tanh
   // change of variables (Appendix C, Eq. 21, inside nn::squashed_gaussian_sample), against the
@@ -210,18 +217,13 @@ SacLosses Sac::update(const ReplayBatch& batch, at::Generator& gen) {
   out.actor_loss = checked(actor_loss.item<double>(), "actor loss");
   out.entropy = -pi.log_prob.detach().mean().item<double>();
   out.q_mean = q_pi.detach().mean().item<double>();
-  // Gradients for the actor only: the critics' weight gradients are not needed here.
-  const auto grads = torch::autograd::grad({actor_loss}, actor_params_);
-  for (std::size_t i = 0; i < actor_params_.size(); ++i) actor_params_[i].mutable_grad() = grads[i];
-  actor_optim_->step();
+  descend(actor_loss, actor_params_, *actor_optim_);
 
   // Temperature loss J(alpha) (Eq. 18) on log alpha: -mean(log_alpha (log pi(a~|s) + H_target)).
   if (config_.auto_alpha) {
     const auto alpha_loss = -(log_alpha_ * (pi.log_prob.detach() + target_entropy())).mean();
     out.alpha_loss = checked(alpha_loss.item<double>(), "temperature loss");
-    alpha_optim_->zero_grad();
-    alpha_loss.backward();
-    alpha_optim_->step();
+    descend(alpha_loss, {log_alpha_}, *alpha_optim_);
   }
 
   soft_update();

@@ -191,7 +191,7 @@ class Sac {
   // optimiser still points.
   std::shared_ptr<torch::nn::Module> temperature_;
   at::Tensor log_alpha_;
-  std::vector<at::Tensor> actor_params_;
+  std::vector<at::Tensor> actor_params_, critic_params_;
   std::unique_ptr<torch::optim::Adam> actor_optim_, critic_optim_, alpha_optim_;
 };
 
