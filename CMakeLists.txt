@@ -16,6 +16,9 @@ option(NDRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # Lets ccache cache units built with the precompiled torch header (with the sloppiness that
+  # scripts/quickstart sets).
+  add_compile_options(-fpch-preprocess)
 endif()
 
 # Binaries in <build>/bin, shipped data in <build>/share/ndrl: the same relative layout as an

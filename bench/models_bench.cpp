@@ -7,6 +7,8 @@
 
 #include "ndrl/core/torch_runtime.hpp"
 #include "ndrl/dynamics/critic.hpp"
+#include "ndrl/dynamics/latent_ode.hpp"
+#include "ndrl/dynamics/latent_sde.hpp"
 #include "ndrl/dynamics/neural_ode.hpp"
 #include "ndrl/dynamics/neural_sde.hpp"
 #include "ndrl/nn/init.hpp"
@@ -67,6 +69,43 @@ void BM_SdeStepK1700(benchmark::State& state) {
   state.counters["roofline_ratio"] = benchmark::Counter(roof * state.iterations(), benchmark::Counter::kIsRate);
 }
 
+// The latent models' planning step at K = 1700: transform, 4 field evaluations (3/8 RK4),
+// emission; the L-SDE adds the diffusion and its own emission.
+std::vector<std::int64_t> field_widths() { return {128, 128, 128, 128}; }
+
+void BM_LatentOdeStepK1700(benchmark::State& state) {
+  configure_runtime(1);
+  const Sizes s = kHopper;
+  dynamics::LatentOde lode({s.S, s.A, s.dt}, dynamics::LatentOdeConfig{});
+  auto gen = nn::make_generator(3);
+  torch::NoGradGuard no_grad;
+  const auto st = lode.init(torch::randn({1700, s.S}), gen);
+  const auto act = torch::rand({1700, s.A});
+  for (auto _ : state) benchmark::DoNotOptimize(lode.step(st, act, c10::nullopt).obs.data_ptr<float>());
+  const double roof = bench::matmul_seconds(1700, s.A + 128 + s.S, 128) +
+                      4 * bench::mlp_forward_roofline_s(1700, field_widths()) + bench::matmul_seconds(1700, 128, s.S);
+  state.counters["transitions/s"] = benchmark::Counter(1700.0 * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["roofline_ratio"] = benchmark::Counter(roof * state.iterations(), benchmark::Counter::kIsRate);
+}
+
+void BM_LatentSdeStepK1700(benchmark::State& state) {
+  configure_runtime(1);
+  const Sizes s = kHopper;
+  auto lode = std::make_shared<dynamics::LatentOde>(dynamics::ModelDims{s.S, s.A, s.dt}, dynamics::LatentOdeConfig{});
+  dynamics::LatentSde lsde(lode, dynamics::LatentSdeConfig{});
+  auto gen = nn::make_generator(4);
+  torch::NoGradGuard no_grad;
+  const auto st = lsde.init(torch::randn({1700, s.S}), gen);
+  const auto act = torch::rand({1700, s.A});
+  for (auto _ : state) benchmark::DoNotOptimize(lsde.step(st, act, gen).obs.data_ptr<float>());
+  const double roof = bench::matmul_seconds(1700, s.A + 128 + s.S, 128) +
+                      4 * bench::mlp_forward_roofline_s(1700, field_widths()) +
+                      bench::mlp_forward_roofline_s(1700, {s.A + s.S + 128, 100, 100, 128}) +
+                      bench::matmul_seconds(1700, 128, s.S);
+  state.counters["transitions/s"] = benchmark::Counter(1700.0 * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["roofline_ratio"] = benchmark::Counter(roof * state.iterations(), benchmark::Counter::kIsRate);
+}
+
 void OdeTrainStep(benchmark::State& state, const Sizes& s) {
   configure_runtime(1);
   dynamics::NeuralOde ode({s.S, s.A, s.dt}, ode_config(s));
@@ -117,6 +156,8 @@ void BM_GanIterationCartPole(benchmark::State& state) { GanIteration(state, kCar
 
 BENCHMARK(BM_OdeStepK1700)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SdeStepK1700)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LatentOdeStepK1700)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LatentSdeStepK1700)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OdeTrainStepHopper)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OdeTrainStepCartPole)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GanIterationHopper)->Unit(benchmark::kMillisecond);
