@@ -122,6 +122,7 @@ TEST(ReplayBuffer, CheckpointRoundTripSamplesAndOverwritesTheSame) {
   EXPECT_TRUE(torch::equal(loaded.rows({7}).reward, torch::full({1, 1}, 99.0f)));
   ReplayBuffer other_capacity(31, 3, 2);
   EXPECT_THROW(other_capacity.load(path), BadInput);
+  fs::remove_all(path.parent_path());
 }
 
 // ---- configuration and sizes ----------------------------------------------------------------
@@ -463,6 +464,7 @@ TEST(Sac, CheckpointRoundTripRestoresActionsValuesAndTheNextUpdate) {
   const auto bytes = fs::file_size(path);
   fs::resize_file(path, bytes / 2);
   EXPECT_THROW(loaded.load(path), BadInput);
+  fs::remove_all(path.parent_path());
 }
 
 // ---- the CartPole loop ----------------------------------------------------------------------
