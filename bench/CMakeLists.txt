@@ -15,3 +15,7 @@ target_precompile_headers(bench_ensemble REUSE_FROM ndrl_torch)
 add_executable(bench_models models_bench.cpp)
 target_link_libraries(bench_models PRIVATE ndrl_torch benchmark::benchmark)
 target_precompile_headers(bench_models REUSE_FROM ndrl_torch)
+
+add_executable(bench_sac sac_bench.cpp)
+target_link_libraries(bench_sac PRIVATE ndrl_torch benchmark::benchmark)
+target_precompile_headers(bench_sac REUSE_FROM ndrl_torch)

@@ -48,29 +48,18 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
   MetricsLog metrics;
   if (std::filesystem::exists(dir.file("metrics.csv"))) metrics = MetricsLog::read(dir.file("metrics.csv"));
   const std::filesystem::path model_dir = c.models_from.empty() ? dir.checkpoints() : std::filesystem::path(c.models_from) / "checkpoints";
-  auto train_or_load = [&](FittedModels& models, const std::string& file) {
-    const auto path = model_dir / file;
-    if (std::filesystem::exists(path)) {
-      models.checkpoint().load(path);
-      log->info("using the trained models in {}", path.string());
-      return;
-    }
-    if (!c.models_from.empty()) throw BadInput("models_from: '" + path.string() + "' does not exist");
-    models.fit(*env, metrics);
-    metrics.write(dir.file("metrics.csv"));
-    models.checkpoint().save(path);
-  };
+
   std::unique_ptr<FittedModels> models, ensemble;
   for (const auto& p : c.policies) {
     if ((p == "ode" || p == "sde") && !models) {
       models = std::make_unique<FittedModels>(c.fit, spec);
-      train_or_load(*models, "models.pt");
+      fit_or_load(*models, *env, model_dir / "models.pt", metrics, dir.file("metrics.csv"), !c.models_from.empty());
     }
     if (p == "ens" && !ensemble) {
       FitModelConfig ens_config = c.fit;
       ens_config.model = "ens";
       ensemble = std::make_unique<FittedModels>(ens_config, spec);
-      train_or_load(*ensemble, "ensemble.pt");
+      fit_or_load(*ensemble, *env, model_dir / "ensemble.pt", metrics, dir.file("metrics.csv"), !c.models_from.empty());
     }
   }
 

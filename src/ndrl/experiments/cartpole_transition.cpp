@@ -49,25 +49,15 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
   // Each trained model is checkpointed as soon as it is done, so a rerun resumes after it.
   MetricsLog metrics;
   if (std::filesystem::exists(dir.file("metrics.csv"))) metrics = MetricsLog::read(dir.file("metrics.csv"));
-  auto train_or_load = [&](FittedModels& models, const std::string& file) {
-    const auto path = dir.checkpoints() / file;
-    if (std::filesystem::exists(path)) {
-      models.checkpoint().load(path);
-      log->info("reusing the trained models in {}", path.string());
-      return;
-    }
-    models.fit(*env, metrics);
-    metrics.write(dir.file("metrics.csv"));
-    models.checkpoint().save(path);
-  };
+
   FittedModels models(c.fit, spec);
-  train_or_load(models, "models.pt");
+  fit_or_load(models, *env, dir.checkpoints() / "models.pt", metrics, dir.file("metrics.csv"));
   FitModelConfig ens_config = c.fit;
   ens_config.model = "ens";
   std::unique_ptr<FittedModels> ensemble;
   if (c.ensemble) {
     ensemble = std::make_unique<FittedModels>(ens_config, spec);
-    train_or_load(*ensemble, "ensemble.pt");
+    fit_or_load(*ensemble, *env, dir.checkpoints() / "ensemble.pt", metrics, dir.file("metrics.csv"));
   }
 
   // Fresh real windows from an independent stream; every model starts from their s_0 and

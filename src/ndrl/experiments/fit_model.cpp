@@ -310,6 +310,19 @@ void FittedModels::fit_gan(dynamics::TransitionModel& model, const train::Window
                  gan.critic_loss, gan.generator_loss, gan.gradient_penalty, gan.w_distance);
 }
 
+void fit_or_load(FittedModels& models, envs::Env& env, const std::filesystem::path& checkpoint, MetricsLog& metrics,
+                 const std::filesystem::path& metrics_file, bool must_exist) {
+  if (std::filesystem::exists(checkpoint)) {
+    models.checkpoint().load(checkpoint);
+    logger()->info("reusing the trained models in {}", checkpoint.string());
+    return;
+  }
+  if (must_exist) throw BadInput("trained models '" + checkpoint.string() + "' do not exist");
+  models.fit(env, metrics);
+  metrics.write(metrics_file);
+  models.checkpoint().save(checkpoint);
+}
+
 void run_fit_model(const FitModelConfig& c, const std::filesystem::path& out) {
   c.validate();
   const RunDir dir = RunDir::open(out, yaml_text(ConfigWriter::to_yaml(c)));

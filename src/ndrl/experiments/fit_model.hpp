@@ -145,6 +145,12 @@ class FittedModels {
   nn::Checkpoint checkpoint_;
 };
 
+// Loads `models` from `checkpoint` when the file exists; otherwise fits them on `env`, adds
+// their training metrics to `metrics`, rewrites `metrics_file` and saves the checkpoint, so a
+// rerun resumes after every finished fit. With must_exist a missing checkpoint is BadInput.
+void fit_or_load(FittedModels& models, envs::Env& env, const std::filesystem::path& checkpoint, MetricsLog& metrics,
+                 const std::filesystem::path& metrics_file, bool must_exist = false);
+
 // Trains into `run_dir` (config.yaml, metrics.csv, log.txt, checkpoints/model.pt).
 void run_fit_model(const FitModelConfig& config, const std::filesystem::path& run_dir);
 
