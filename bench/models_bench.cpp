@@ -12,6 +12,7 @@
 #include "ndrl/dynamics/neural_ode.hpp"
 #include "ndrl/dynamics/neural_sde.hpp"
 #include "ndrl/nn/init.hpp"
+#include "ndrl/train/elbo.hpp"
 #include "ndrl/train/fit.hpp"
 #include "ndrl/train/wgan.hpp"
 #include "roofline.hpp"
@@ -152,8 +153,42 @@ void GanIteration(benchmark::State& state, const Sizes& s) {
 void BM_GanIterationHopper(benchmark::State& state) { GanIteration(state, kHopper); }
 void BM_GanIterationCartPole(benchmark::State& state) { GanIteration(state, kCartPole); }
 
+// One ELBO update of the L-ODE (teacher forcing, batch 128, T = 10) at hopper sizes.
+void BM_ElboTrainStepHopper(benchmark::State& state) {
+  configure_runtime(1);
+  const Sizes s = kHopper;
+  dynamics::LatentOde lode({s.S, s.A, s.dt}, dynamics::LatentOdeConfig{});
+  torch::optim::Adam opt(lode.parameters(), torch::optim::AdamOptions(1e-3).weight_decay(1e-3));
+  const train::WindowSet batch{torch::randn({s.batch, s.T, s.S}), torch::rand({s.batch, s.T, s.A})};
+  const auto loss = train::elbo_loss(lode, nn::make_generator(5));
+  for (auto _ : state) {
+    const auto l = loss(batch, true);
+    opt.zero_grad();
+    l.loss.backward();
+    opt.step();
+  }
+}
+
+// One WGAN-GP iteration of the L-SDE (drift frozen, batch 128, T = 10) at hopper sizes.
+void BM_LatentGanIterationHopper(benchmark::State& state) {
+  configure_runtime(1);
+  const Sizes s = kHopper;
+  auto lode = std::make_shared<dynamics::LatentOde>(dynamics::ModelDims{s.S, s.A, s.dt}, dynamics::LatentOdeConfig{});
+  for (auto& p : lode->parameters()) p.requires_grad_(false);
+  dynamics::LatentSde lsde(lode, dynamics::LatentSdeConfig{});
+  dynamics::WganCritic critic(s.S, s.A, s.T, dynamics::CriticConfig{});
+  torch::optim::Adam g(lsde.generator_parameters(), torch::optim::AdamOptions(8e-4).betas({0.0, 0.9}));
+  torch::optim::Adam d(critic->parameters(), torch::optim::AdamOptions(4e-5).betas({0.0, 0.9}));
+  const train::WindowSet batch{torch::randn({s.batch, s.T, s.S}), torch::rand({s.batch, s.T, s.A})};
+  auto gen = nn::make_generator(6);
+  train::WganConfig wc;
+  for (auto _ : state) train::train_wgan(lsde, critic, g, d, [&](int) { return batch; }, 1, wc, gen, nullptr, "gan");
+}
+
 }  // namespace
 
+BENCHMARK(BM_ElboTrainStepHopper)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LatentGanIterationHopper)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OdeStepK1700)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SdeStepK1700)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LatentOdeStepK1700)->Unit(benchmark::kMicrosecond);
