@@ -88,13 +88,9 @@ SacCartPoleResult train_sac_cartpole(Sac& agent, envs::Env& env, envs::Env& eval
     int updates = 0;
     while (steps < config.max_episode_steps) {
       // The action is chosen before the update, as in the reference loop.
-      envs::Action action(static_cast<std::size_t>(spec.act_dim));
-      if (episode < config.random_episodes) {
-        for (int j = 0; j < spec.act_dim; ++j)
-          action[j] = static_cast<float>(explore.uniform(spec.act_low[j], spec.act_high[j]));
-      } else {
-        action = to_action(agent.act(as_row(obs), ActMode::stochastic, policy_gen));
-      }
+      const envs::Action action = episode < config.random_episodes
+                                      ? envs::uniform_action(spec, explore)
+                                      : to_action(agent.act(as_row(obs), ActMode::stochastic, policy_gen));
       if (buffer.size() > batch) {
         const auto l = agent.update(buffer.sample(batch, replay), policy_gen);
         sums.critic_loss += l.critic_loss;

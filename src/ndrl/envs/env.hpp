@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "ndrl/core/rng.hpp"
+
 namespace ndrl::envs {
 
 using Obs = std::vector<float>;
@@ -44,6 +46,9 @@ struct StepResult {
   bool terminated = false;
   bool truncated = false;
 };
+
+// An action drawn uniformly inside the spec's bounds, one draw per dimension in order.
+Action uniform_action(const EnvSpec& spec, Rng& rng);
 
 class Env {
  public:

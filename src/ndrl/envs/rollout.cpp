@@ -40,10 +40,7 @@ std::vector<EpisodeSummary> run_rollouts(Env& env, const RolloutOptions& options
         if (t >= static_cast<int>(options.actions.size())) break;
         action = options.actions[static_cast<std::size_t>(t)];
       } else if (options.policy == "random") {
-        for (int j = 0; j < spec.act_dim; ++j) {
-          const auto u = static_cast<std::size_t>(j);
-          action[u] = static_cast<float>(policy_rng.uniform(spec.act_low[u], spec.act_high[u]));
-        }
+        action = uniform_action(spec, policy_rng);
       }
       StepResult result = env.step(action);
       if (recorder) recorder->add(episode, t, obs, action, result);

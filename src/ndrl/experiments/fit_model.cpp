@@ -123,8 +123,7 @@ void warm_up(envs::Env& env, int steps, double val_ratio, int T, nn::RunningNorm
     ep.obs.push_back(env.reset());
     while (done < steps) {
       stats.push(ep.obs.back());
-      envs::Action a(static_cast<std::size_t>(spec.act_dim));
-      for (std::size_t j = 0; j < a.size(); ++j) a[j] = static_cast<float>(rng.uniform(spec.act_low[j], spec.act_high[j]));
+      const envs::Action a = envs::uniform_action(spec, rng);
       const auto r = env.step(a);
       ep.actions.push_back(a);
       ep.obs.push_back(r.obs);
@@ -373,10 +372,7 @@ void run_sample(const std::filesystem::path& run_dir, const SampleOptions& optio
     envs::Obs obs = e == 0 ? env->reset(options.seed) : env->reset();
     std::copy(obs.begin(), obs.end(), obs0[e].data_ptr<float>());
     for (int t = 0; t + 1 < horizon; ++t) {
-      envs::Action a(static_cast<std::size_t>(A));
-      for (int j = 0; j < A; ++j)
-        a[static_cast<std::size_t>(j)] = replay.empty() ? static_cast<float>(policy.uniform(spec.act_low[static_cast<std::size_t>(j)], spec.act_high[static_cast<std::size_t>(j)]))
-                                                        : replay[static_cast<std::size_t>(t)][static_cast<std::size_t>(j)];
+      const envs::Action a = replay.empty() ? envs::uniform_action(spec, policy) : replay[static_cast<std::size_t>(t)];
       std::copy(a.begin(), a.end(), actions[e][t].data_ptr<float>());
     }
     // The real path under the same actions, until it terminates.

@@ -23,10 +23,7 @@ WindowSet collect_random_windows(envs::Env& env, int n, int length, Rng& rng) {
     states.assign(1, env.reset());
     actions.clear();
     while (true) {
-      envs::Action a(static_cast<std::size_t>(A));
-      for (int j = 0; j < A; ++j)
-        a[static_cast<std::size_t>(j)] = static_cast<float>(rng.uniform(spec.act_low[static_cast<std::size_t>(j)],
-                                                                        spec.act_high[static_cast<std::size_t>(j)]));
+      const envs::Action a = envs::uniform_action(spec, rng);
       const auto r = env.step(a);
       actions.push_back(a);
       states.push_back(r.obs);
@@ -54,13 +51,9 @@ Transitions collect_random_transitions(envs::Env& env, int n, Rng& rng) {
   auto obs_a = t.obs.accessor<float, 2>(), act_a = t.actions.accessor<float, 2>(), next_a = t.next_obs.accessor<float, 2>();
   auto rew_a = t.rewards.accessor<float, 1>();
   envs::Obs obs = env.reset();
-  envs::Action a(static_cast<std::size_t>(A));
   for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < A; ++j) {
-      const auto u = static_cast<std::size_t>(j);
-      a[u] = static_cast<float>(rng.uniform(spec.act_low[u], spec.act_high[u]));
-      act_a[i][j] = a[u];
-    }
+    const envs::Action a = envs::uniform_action(spec, rng);
+    for (int j = 0; j < A; ++j) act_a[i][j] = a[static_cast<std::size_t>(j)];
     const auto r = env.step(a);
     for (int j = 0; j < S; ++j) {
       obs_a[i][j] = obs[static_cast<std::size_t>(j)];
