@@ -3,6 +3,7 @@
 #include <torch/torch.h>
 
 #include "ndrl/core/config.hpp"
+#include "ndrl/nn/init.hpp"
 
 namespace ndrl::dynamics {
 
@@ -22,8 +23,52 @@ NeuralOde::NeuralOde(ModelDims dims, const NeuralOdeConfig& config)
                                             nn::parse_activation(config.activation, "model.ode.activation"))));
 }
 
+void RemapConfig::validate(const std::string& prefix, int obs_dim) const {
+  require(width >= 1, join_field(prefix, "width"), width, "must be >= 1");
+  require(n_hidden >= 1, join_field(prefix, "n_hidden"), n_hidden, "must be >= 1");
+  const auto act = nn::parse_activation(activation, join_field(prefix, "activation"));
+  require_one_of(join_field(prefix, "init"), init, {"default", "identity"});
+  if (init == "identity") {
+    require(n_hidden == 1, join_field(prefix, "n_hidden"), n_hidden, "must be 1 with init identity");
+    require(act == nn::Activation::leaky_relu || act == nn::Activation::relu, join_field(prefix, "activation"),
+            activation, "must be leaky_relu or relu with init identity");
+    require(width >= 2 * obs_dim, join_field(prefix, "width"), width, "must be >= 2 x obs dims with init identity");
+  }
+}
+
+std::vector<at::Tensor> NeuralOde::add_remap(const RemapConfig& remap, at::Generator& gen) {
+  const int S = dims().obs_dim, A = dims().act_dim;
+  remap.validate("remap", S);
+  require(!has_remap(), "remap", "twice", "a drift takes one remap");
+  const auto act = nn::parse_activation(remap.activation, "remap.activation");
+  remap_ = register_module("remap", nn::Mlp(nn::MlpSpec::uniform(S + A, S, remap.width, remap.n_hidden, act)));
+  nn::init_default(*remap_, gen);
+  if (remap.init == "identity") {
+    // With phi(x) = leaky_relu(x), phi(x) - phi(-x) = (1 + slope) x for every x: hidden unit j
+    // carries +f_j, unit S + j carries -f_j, and the output recombines them.
+    const double slope = act == nn::Activation::leaky_relu ? 0.2 : 0.0;
+    torch::NoGradGuard no_grad;
+    auto& in = remap_->layers().front();
+    auto& out = remap_->layers().back();
+    in->weight.zero_();
+    in->bias.zero_();
+    out->weight.zero_();
+    out->bias.zero_();
+    for (int j = 0; j < S; ++j) {
+      in->weight[j][j] = 1.0;
+      in->weight[S + j][j] = -1.0;
+      out->weight[j][j] = 1.0 / (1.0 + slope);
+      out->weight[j][S + j] = -1.0 / (1.0 + slope);
+    }
+  }
+  for (auto& p : field_->parameters()) p.requires_grad_(false);
+  return remap_->parameters();
+}
+
 at::Tensor NeuralOde::drift(const at::Tensor& action, const at::Tensor& obs) {
-  return field_->forward(torch::cat({action, obs}, -1));
+  auto f = field_->forward(torch::cat({action, obs}, -1));
+  if (has_remap()) f = remap_->forward(torch::cat({f, action}, -1));
+  return f;
 }
 
 at::Tensor NeuralOde::next(const at::Tensor& obs, const at::Tensor& action) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "ndrl/dynamics/solvers.hpp"
 #include "ndrl/dynamics/transition_model.hpp"
@@ -28,6 +29,27 @@ struct NeuralOdeConfig {
   void validate(const std::string& prefix) const;
 };
 
+// Adaptation to a changed env (envs-and-cartpole.md §9.2, the authors' code): the drift becomes
+// f_tar(a, s) = R([f_src(a, s); a]) with the source field f_src frozen and only the remap R
+// trained. The paper instead fine-tunes the final layer (D5).
+struct RemapConfig {
+  int width = 64;
+  int n_hidden = 1;
+  std::string activation = "leaky_relu";
+  // default: PyTorch's default init (the code); identity: R(f, a) = f exactly at the start
+  // (needs n_hidden 1, leaky_relu or relu, width >= 2 S), so adaptation starts at the source drift.
+  std::string init = "default";
+
+  template <class V>
+  void fields(V& v) {
+    v("width", width);
+    v("n_hidden", n_hidden);
+    v("activation", activation);
+    v("init", init);
+  }
+  void validate(const std::string& prefix, int obs_dim) const;
+};
+
 class NeuralOde : public TransitionModel {
  public:
   NeuralOde(ModelDims dims, const NeuralOdeConfig& config);
@@ -39,6 +61,11 @@ class NeuralOde : public TransitionModel {
   at::Tensor next(const at::Tensor& obs, const at::Tensor& action);
   ModelState step(const ModelState& state, const at::Tensor& action, c10::optional<at::Generator> gen) override;
 
+  // Wraps the drift in a remap R (see RemapConfig), freezes the field and returns R's
+  // parameters; `gen` draws R's default init.
+  std::vector<at::Tensor> add_remap(const RemapConfig& remap, at::Generator& gen);
+  bool has_remap() const { return !remap_.is_empty(); }
+
   nn::Mlp& field() { return field_; }
   const NeuralOdeConfig& config() const { return config_; }
 
@@ -46,6 +73,7 @@ class NeuralOde : public TransitionModel {
   NeuralOdeConfig config_;
   Solver solver_;
   nn::Mlp field_{nullptr};
+  nn::Mlp remap_{nullptr};
 };
 
 }  // namespace ndrl::dynamics

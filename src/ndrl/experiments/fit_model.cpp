@@ -106,9 +106,7 @@ Data collect_cartpole(envs::Env& env, const FitModelConfig& c, Rng& rng) {
   d.train = train::collect_random_windows(env, c.data.train_windows, T, rng);
   d.val = train::collect_random_windows(env, c.data.val_windows, T, rng);
   if (c.model == "sde" || c.model == "lsde") d.gan = train::collect_random_windows(env, c.data.gan_windows, T, rng);
-  const int S = env.spec().obs_dim, A = env.spec().act_dim;
-  const auto rows = torch::cat({d.train.obs, d.train.actions}, 2).reshape({-1, S + A});
-  d.standardizer = nn::Standardizer::fit(rows, S, /*unbiased=*/true);
+  d.standardizer = train::window_standardizer(d.train);
   return d;
 }
 
@@ -150,11 +148,6 @@ Data collect_mujoco(envs::Env& env, const FitModelConfig& c, Rng& rng) {
   d.val = val_buf.all();
   d.standardizer = stats.snapshot(spec.act_dim);
   return d;
-}
-
-train::WindowSet to_model(const train::WindowSet& w, const nn::Standardizer& s) {
-  if (w.size() == 0) return w;
-  return {s.obs_to_model(w.obs), s.act_to_model(w.actions)};
 }
 
 int capped(int budget, int max_updates) { return max_updates > 0 ? std::min(budget, max_updates) : budget; }
@@ -259,8 +252,8 @@ void FittedModels::fit(envs::Env& env, MetricsLog& metrics) {
   top->set_standardizer(data.standardizer);
   if (ode) ode->set_standardizer(data.standardizer);
   if (lode) lode->set_standardizer(data.standardizer);
-  const auto train_w = to_model(data.train, data.standardizer);
-  const auto val_w = to_model(data.val, data.standardizer);
+  const auto train_w = train::to_model(data.train, data.standardizer);
+  const auto val_w = train::to_model(data.val, data.standardizer);
 
   train::FitConfig fit = c.ode_fit;
   if (c.max_updates > 0) fit.max_updates = fit.max_updates > 0 ? std::min(fit.max_updates, c.max_updates) : c.max_updates;
@@ -273,7 +266,7 @@ void FittedModels::fit(envs::Env& env, MetricsLog& metrics) {
             report.epochs, report.updates, report.stop_reason, report.last_train, report.last_val);
   if (!sde && !lsde) return;
 
-  const train::WindowSet gan_w = c.protocol == "cartpole" ? to_model(data.gan, data.standardizer) : train_w;
+  const train::WindowSet gan_w = c.protocol == "cartpole" ? train::to_model(data.gan, data.standardizer) : train_w;
   for (auto& p : drift.parameters()) p.requires_grad_(false);  // the drift is frozen for the GAN
   fit_gan(*top, train_w, gan_w, metrics, train_gen);
   for (auto& p : drift.parameters()) p.requires_grad_(true);
@@ -291,18 +284,8 @@ void FittedModels::fit_gan(dynamics::TransitionModel& model, const train::Window
   }
   // CartPole: an endlessly reshuffled pass over a separate GAN dataset; MuJoCo: a random
   // batch without replacement from the training windows.
-  at::Tensor order;
-  std::int64_t cursor = 0;
-  const train::BatchSource source = [&](int batch) {
-    if (c.protocol == "mujoco") return gan_w.index(torch::randperm(gan_w.size(), gen, torch::kLong).slice(0, 0, batch));
-    if (!order.defined() || cursor >= gan_w.size()) {
-      order = torch::randperm(gan_w.size(), gen, torch::kLong);
-      cursor = 0;
-    }
-    const auto rows = order.slice(0, cursor, std::min<std::int64_t>(cursor + batch, gan_w.size()));
-    cursor += batch;
-    return gan_w.index(rows);
-  };
+  const train::BatchSource source =
+      c.protocol == "mujoco" ? train::random_batches(gan_w, gen) : train::reshuffled_batches(gan_w, gen);
   const int iterations = capped(c.wgan.iterations, c.max_updates);
   const auto gan = train::train_wgan(model, *critic_, *g_opt_, *d_opt_, source, iterations, c.wgan, gen, &metrics, "gan");
   logger()->info("gan: {} iterations, critic {:.5g}, generator {:.5g}, gp {:.4g}, W {:.5g}", gan.iterations,

@@ -1,13 +1,14 @@
 #include "ndrl/experiments/registry.hpp"
 
 #include "ndrl/core/error.hpp"
+#include "ndrl/experiments/cartpole_adaptation.hpp"
 #include "ndrl/experiments/cartpole_policy_in_model.hpp"
 #include "ndrl/experiments/cartpole_transition.hpp"
 #include "ndrl/experiments/fit_model.hpp"
 
 namespace ndrl::experiments {
 
-std::vector<std::string> experiment_names() { return {"cartpole-transition", "cartpole-policy-in-model", "fit-model"}; }
+std::vector<std::string> experiment_names() { return {"cartpole-transition", "cartpole-policy-in-model", "cartpole-adaptation", "fit-model"}; }
 
 std::filesystem::path run_experiment(const Config& config, const std::string& out) {
   const YAML::Node& root = config.root();
@@ -33,6 +34,12 @@ std::filesystem::path run_experiment(const Config& config, const std::string& ou
     const auto c = resolve_cartpole_policy_in_model_config(root);
     const auto dir = run_dir(c.fit.seed);
     run_cartpole_policy_in_model(c, dir);
+    return dir;
+  }
+  if (name == "cartpole-adaptation") {
+    const auto c = resolve_cartpole_adaptation_config(root);
+    const auto dir = run_dir(c.fit.seed);
+    run_cartpole_adaptation(c, dir);
     return dir;
   }
   if (name == "fit-model") {

@@ -9,6 +9,21 @@
 
 namespace ndrl::nn {
 
+void copy_state(torch::nn::Module& dst, const torch::nn::Module& src) {
+  torch::NoGradGuard no_grad;
+  auto params = dst.named_parameters(/*recurse=*/true);
+  auto buffers = dst.named_buffers(/*recurse=*/true);
+  auto copy = [&](const std::string& name, const at::Tensor& from, torch::OrderedDict<std::string, at::Tensor>& into) {
+    auto* to = into.find(name);
+    if (!to) throw Error(ExitCode::failure, "copy_state: the target module has no '" + name + "'");
+    if (to->sizes() != from.sizes())
+      throw Error(ExitCode::failure, "copy_state: '" + name + "' has another shape in the target module");
+    to->copy_(from);
+  };
+  for (const auto& p : src.named_parameters(true)) copy(p.key(), p.value(), params);
+  for (const auto& b : src.named_buffers(true)) copy(b.key(), b.value(), buffers);
+}
+
 void Checkpoint::add(const std::string& name, torch::nn::Module& module) { modules_[name] = &module; }
 void Checkpoint::add(const std::string& name, torch::optim::Optimizer& optimizer) { optimizers_[name] = &optimizer; }
 void Checkpoint::add(const std::string& name, at::Tensor& tensor) { tensors_[name] = &tensor; }

@@ -13,6 +13,10 @@
 
 namespace ndrl::nn {
 
+// Copies every parameter and buffer of `src` into the same-named one of `dst` (which must have
+// at least those names, with the same shapes): a source model as the start of a target model.
+void copy_state(torch::nn::Module& dst, const torch::nn::Module& src);
+
 class Checkpoint {
  public:
   // Registers what to save and restore; the objects must outlive save()/load().

@@ -2,7 +2,9 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
@@ -19,6 +21,26 @@ void WganConfig::validate(const std::string& prefix) const {
   require(beta2 >= 0 && beta2 < 1, join_field(prefix, "beta2"), beta2, "must be in [0, 1)");
   require(gp_weight >= 0, join_field(prefix, "gp_weight"), gp_weight, "must be >= 0");
   require(n_critic >= 1, join_field(prefix, "n_critic"), n_critic, "must be >= 1");
+}
+
+BatchSource reshuffled_batches(WindowSet windows, at::Generator& gen) {
+  auto order = std::make_shared<at::Tensor>();
+  auto cursor = std::make_shared<std::int64_t>(0);
+  return [windows = std::move(windows), gen, order, cursor](int batch) mutable {
+    if (!order->defined() || *cursor >= windows.size()) {
+      *order = torch::randperm(windows.size(), gen, torch::kLong);
+      *cursor = 0;
+    }
+    const auto rows = order->slice(0, *cursor, std::min<std::int64_t>(*cursor + batch, windows.size()));
+    *cursor += batch;
+    return windows.index(rows);
+  };
+}
+
+BatchSource random_batches(WindowSet windows, at::Generator& gen) {
+  return [windows = std::move(windows), gen](int batch) mutable {
+    return windows.index(torch::randperm(windows.size(), gen, torch::kLong).slice(0, 0, batch));
+  };
 }
 
 WganReport train_wgan(dynamics::TransitionModel& model, dynamics::WganCritic& critic, torch::optim::Adam& generator_opt,

@@ -48,6 +48,13 @@ struct WganReport {
 // Draws one batch of normalised real windows.
 using BatchSource = std::function<WindowSet(int batch)>;
 
+// The CartPole GAN's batches: consecutive slices of a random permutation of `windows`, drawn
+// anew from `gen` once a pass is used up (the last slice of a pass may be short; a batch larger
+// than the set is the whole set in a new order).
+BatchSource reshuffled_batches(WindowSet windows, at::Generator& gen);
+// The MuJoCo GAN's batches: `batch` windows drawn uniformly without replacement, every time.
+BatchSource random_batches(WindowSet windows, at::Generator& gen);
+
 // `iterations` iterations of: n_critic critic steps (mean D(fake) - mean D(real) + GP, fakes
 // detached), then one generator step on the same batch with fresh noise (-mean D(fake)).
 // Fakes are the model's rollouts from the real o_0 under the real actions. Only the

@@ -10,6 +10,16 @@ WindowSet WindowSet::slice(std::int64_t begin, std::int64_t end) const {
   return {obs.slice(0, begin, end), actions.slice(0, begin, end)};
 }
 
+nn::Standardizer window_standardizer(const WindowSet& w) {
+  const int S = static_cast<int>(w.obs.size(2)), A = static_cast<int>(w.actions.size(2));
+  return nn::Standardizer::fit(torch::cat({w.obs, w.actions}, 2).reshape({-1, S + A}), S, /*unbiased=*/true);
+}
+
+WindowSet to_model(const WindowSet& w, const nn::Standardizer& s) {
+  if (w.size() == 0) return w;
+  return {s.obs_to_model(w.obs), s.act_to_model(w.actions)};
+}
+
 WindowSet collect_random_windows(envs::Env& env, int n, int length, Rng& rng) {
   const auto& spec = env.spec();
   const int S = spec.obs_dim, A = spec.act_dim;

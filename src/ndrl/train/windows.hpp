@@ -12,6 +12,7 @@
 
 #include "ndrl/core/rng.hpp"
 #include "ndrl/envs/env.hpp"
+#include "ndrl/nn/normalizer.hpp"
 
 namespace ndrl::train {
 
@@ -26,6 +27,12 @@ struct WindowSet {
   // obs mapped by f (e.g. normalisation), actions kept.
   WindowSet with_obs(at::Tensor obs) const { return {std::move(obs), actions}; }
 };
+
+// The CartPole protocol's statistics (envs-and-cartpole.md §3.3): per-column mean and unbiased
+// std over every state and action of the windows.
+nn::Standardizer window_standardizer(const WindowSet& w);
+// The windows in model coordinates (observations and actions standardised).
+WindowSet to_model(const WindowSet& w, const nn::Standardizer& s);
 
 // One recorded episode: obs o_0..o_L (L + 1 entries), actions a_0..a_{L-1}.
 struct Episode {
