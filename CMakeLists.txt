@@ -44,14 +44,16 @@ set(NDRL_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 add_subdirectory(src)
 add_subdirectory(apps)
 
-# Shipped data (MJCF models, figure scripts) copied next to the build's binaries.
+# Shipped data (MJCF models, figure scripts, the experiment configs) copied next to the build's
+# binaries.
 add_custom_target(ndrl_data ALL
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/assets ${NDRL_DATA_BUILD_DIR}/assets
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/tools ${NDRL_DATA_BUILD_DIR}/tools
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/configs ${NDRL_DATA_BUILD_DIR}/configs
   COMMENT "Copying assets to ${NDRL_DATA_BUILD_DIR}")
 
 install(TARGETS ndrl RUNTIME DESTINATION bin)
-install(DIRECTORY assets tools DESTINATION share/ndrl)
+install(DIRECTORY assets tools configs DESTINATION share/ndrl)
 
 if(NDRL_BUILD_TESTS)
   enable_testing()

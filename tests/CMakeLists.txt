@@ -41,3 +41,6 @@ set_tests_properties(e2e.cartpole_policy_in_model PROPERTIES LABELS "e2e")
 add_test(NAME e2e.cartpole_adaptation
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cartpole_adaptation_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
 set_tests_properties(e2e.cartpole_adaptation PROPERTIES LABELS "e2e")
+add_test(NAME e2e.mujoco_planning
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/mujoco_planning_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
+set_tests_properties(e2e.mujoco_planning PROPERTIES LABELS "e2e")

@@ -19,6 +19,11 @@ class MetricsLog {
     rows_.push_back({step, phase, metric, value});
   }
   const std::vector<Row>& rows() const { return rows_; }
+  std::size_t size() const { return rows_.size(); }
+  // Keeps the first `n` rows (a resumed run drops what came after its checkpoint).
+  void truncate(std::size_t n) {
+    if (n < rows_.size()) rows_.resize(n);
+  }
   // The last value of (phase, metric), or NaN.
   double last(const std::string& phase, const std::string& metric) const;
   // Rewrites the whole file (temp + rename).

@@ -110,36 +110,14 @@ Data collect_cartpole(envs::Env& env, const FitModelConfig& c, Rng& rng) {
   return d;
 }
 
-// Random-policy warm-up (spec §1, §2): whole episodes until the step budget is spent, the
-// running statistics pushed at every step, windows routed with val_ratio.
-void warm_up(envs::Env& env, int steps, double val_ratio, int T, nn::RunningNormalizer& stats,
-             train::WindowBuffer& train_buf, train::WindowBuffer& val_buf, Rng& rng) {
-  const auto& spec = env.spec();
-  int done = 0;
-  while (done < steps) {
-    train::Episode ep;
-    ep.obs.push_back(env.reset());
-    while (done < steps) {
-      stats.push(ep.obs.back());
-      const envs::Action a = envs::uniform_action(spec, rng);
-      const auto r = env.step(a);
-      ep.actions.push_back(a);
-      ep.obs.push_back(r.obs);
-      ++done;
-      if (r.terminated || r.truncated) break;
-    }
-    train::store_episode(ep, T, val_ratio, /*tail_to_train=*/true, train_buf, val_buf, rng);
-  }
-}
-
 Data collect_mujoco(envs::Env& env, const FitModelConfig& c, Rng& rng) {
   const auto& spec = env.spec();
   const int T = c.data.window;
   const int capacity = c.data.warmup_train_steps + c.data.warmup_val_steps;
   train::WindowBuffer train_buf(capacity, T, spec.obs_dim, spec.act_dim), val_buf(capacity, T, spec.obs_dim, spec.act_dim);
   nn::RunningNormalizer stats(spec.obs_dim);
-  warm_up(env, c.data.warmup_train_steps, 0.0, T, stats, train_buf, val_buf, rng);
-  warm_up(env, c.data.warmup_val_steps, 1.0, T, stats, train_buf, val_buf, rng);
+  train::warm_up(env, c.data.warmup_train_steps, 0.0, T, stats, train_buf, val_buf, rng);
+  train::warm_up(env, c.data.warmup_val_steps, 1.0, T, stats, train_buf, val_buf, rng);
   if (train_buf.size() == 0 || val_buf.size() == 0)
     throw BadInput("the warm-up gave " + std::to_string(train_buf.size()) + " train and " +
                    std::to_string(val_buf.size()) + " validation windows; raise data.warmup_*_steps");
@@ -249,31 +227,41 @@ void FittedModels::fit(envs::Env& env, MetricsLog& metrics) {
 
   const Data data = c.protocol == "cartpole" ? collect_cartpole(env, c, data_rng) : collect_mujoco(env, c, data_rng);
   log->info("data: {} train, {} validation windows of {} states", data.train.size(), data.val.size(), c.data.window);
-  top->set_standardizer(data.standardizer);
-  if (ode) ode->set_standardizer(data.standardizer);
-  if (lode) lode->set_standardizer(data.standardizer);
-  const auto train_w = train::to_model(data.train, data.standardizer);
-  const auto val_w = train::to_model(data.val, data.standardizer);
+  train_round(data.train, data.val, data.gan, data.standardizer, 0, metrics, train_gen);
+}
+
+void FittedModels::train_round(const train::WindowSet& train_raw, const train::WindowSet& val_raw,
+                               const train::WindowSet& gan_raw, const nn::Standardizer& stats, int epoch,
+                               MetricsLog& metrics, at::Generator& gen) {
+  const FitModelConfig& c = config_;
+  auto log = logger();
+  require(!ens, "model", "ens", "trains through EnsembleTrainer, not in window rounds");
+  top->set_standardizer(stats);
+  if (ode) ode->set_standardizer(stats);
+  if (lode) lode->set_standardizer(stats);
+  const auto train_w = train::to_model(train_raw, stats);
+  const auto val_w = train::to_model(val_raw, stats);
 
   train::FitConfig fit = c.ode_fit;
   if (c.max_updates > 0) fit.max_updates = fit.max_updates > 0 ? std::min(fit.max_updates, c.max_updates) : c.max_updates;
-  const int patience = fit.early_stopping ? train::ode_patience(0) : 1;
+  const int patience = fit.early_stopping ? train::ode_patience(epoch) : 1;
   torch::nn::Module& drift = ode ? static_cast<torch::nn::Module&>(*ode) : static_cast<torch::nn::Module&>(*lode);
-  const train::LossFn loss = ode ? train::rollout_mse_loss(*ode) : train::elbo_loss(*lode, train_gen);
-  const auto report = train::fit_windows(drift, *ode_opt_, loss, train_w, val_w, fit, patience, train_gen, &metrics,
-                                         ode ? "ode" : "lode");
+  const train::LossFn loss = ode ? train::rollout_mse_loss(*ode) : train::elbo_loss(*lode, gen);
+  const auto report = train::fit_windows(drift, *ode_opt_, loss, train_w, val_w, fit, patience, gen, &metrics,
+                                         ode ? "ode" : "lode", model_epochs_);
+  model_epochs_ += report.epochs;
   log->info("{}: {} model epochs, {} updates, stop: {}, train {:.6g}, validation {:.6g}", ode ? "ode" : "lode",
             report.epochs, report.updates, report.stop_reason, report.last_train, report.last_val);
   if (!sde && !lsde) return;
 
-  const train::WindowSet gan_w = c.protocol == "cartpole" ? train::to_model(data.gan, data.standardizer) : train_w;
+  const train::WindowSet gan_w = gan_raw.size() > 0 ? train::to_model(gan_raw, stats) : train_w;
   for (auto& p : drift.parameters()) p.requires_grad_(false);  // the drift is frozen for the GAN
-  fit_gan(*top, train_w, gan_w, metrics, train_gen);
+  fit_gan(*top, train_w, gan_w, epoch == 0 ? c.wgan.iterations : c.wgan.later_iterations, metrics, gen);
   for (auto& p : drift.parameters()) p.requires_grad_(true);
 }
 
 void FittedModels::fit_gan(dynamics::TransitionModel& model, const train::WindowSet& train_w,
-                           const train::WindowSet& gan_w, MetricsLog& metrics, at::Generator& gen) {
+                           const train::WindowSet& gan_w, int iterations_budget, MetricsLog& metrics, at::Generator& gen) {
   const FitModelConfig& c = config_;
   const bool clip = sde ? c.sde.clip : c.lsde.clip;
   if (clip) {  // the per-feature range of the normalised training observations
@@ -286,8 +274,10 @@ void FittedModels::fit_gan(dynamics::TransitionModel& model, const train::Window
   // batch without replacement from the training windows.
   const train::BatchSource source =
       c.protocol == "mujoco" ? train::random_batches(gan_w, gen) : train::reshuffled_batches(gan_w, gen);
-  const int iterations = capped(c.wgan.iterations, c.max_updates);
-  const auto gan = train::train_wgan(model, *critic_, *g_opt_, *d_opt_, source, iterations, c.wgan, gen, &metrics, "gan");
+  const int iterations = capped(iterations_budget, c.max_updates);
+  const auto gan =
+      train::train_wgan(model, *critic_, *g_opt_, *d_opt_, source, iterations, c.wgan, gen, &metrics, "gan", gan_iterations_);
+  gan_iterations_ += gan.iterations;
   logger()->info("gan: {} iterations, critic {:.5g}, generator {:.5g}, gp {:.4g}, W {:.5g}", gan.iterations,
                  gan.critic_loss, gan.generator_loss, gan.gradient_penalty, gan.w_distance);
 }

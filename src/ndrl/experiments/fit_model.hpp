@@ -123,7 +123,22 @@ class FittedModels {
   FittedModels(const FitModelConfig& config, const envs::EnvSpec& spec);
   ~FittedModels();
   void fit(envs::Env& env, MetricsLog& metrics);
+  // One training round on raw windows under `stats` (mujoco-pipeline.md §3.6): the ODE round
+  // (early stopping with patience max(15 - epoch, 3) when ode_fit.early_stopping), then for
+  // SDE kinds the GAN round (wgan.iterations at epoch 0, wgan.later_iterations later) on
+  // `gan_raw`, or on random batches of the training windows when it is empty. Models and
+  // optimizers persist across rounds (continual training); metrics steps count model epochs
+  // and GAN iterations over all rounds.
+  void train_round(const train::WindowSet& train_raw, const train::WindowSet& val_raw, const train::WindowSet& gan_raw,
+                   const nn::Standardizer& stats, int epoch, MetricsLog& metrics, at::Generator& gen);
   nn::Checkpoint& checkpoint() { return checkpoint_; }
+  std::int64_t model_epochs() const { return model_epochs_; }
+  std::int64_t gan_iterations() const { return gan_iterations_; }
+  // For a resumed run: the counters its checkpoint recorded.
+  void set_progress(std::int64_t model_epochs, std::int64_t gan_iterations) {
+    model_epochs_ = model_epochs;
+    gan_iterations_ = gan_iterations;
+  }
 
   // The models the configured kind needs: sde holds ode as its drift, lsde holds lode.
   std::shared_ptr<dynamics::NeuralOde> ode;
@@ -135,7 +150,7 @@ class FittedModels {
 
  private:
   void fit_gan(dynamics::TransitionModel& model, const train::WindowSet& train_w, const train::WindowSet& gan_w,
-               MetricsLog& metrics, at::Generator& gen);
+               int iterations, MetricsLog& metrics, at::Generator& gen);
 
   FitModelConfig config_;
   envs::EnvSpec spec_;
@@ -143,6 +158,7 @@ class FittedModels {
   std::unique_ptr<dynamics::WganCritic> critic_;
   std::unique_ptr<train::EnsembleTrainer> ens_trainer_;
   nn::Checkpoint checkpoint_;
+  std::int64_t model_epochs_ = 0, gan_iterations_ = 0;
 };
 
 // Loads `models` from `checkpoint` when the file exists; otherwise fits them on `env`, adds

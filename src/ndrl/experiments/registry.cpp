@@ -5,10 +5,11 @@
 #include "ndrl/experiments/cartpole_policy_in_model.hpp"
 #include "ndrl/experiments/cartpole_transition.hpp"
 #include "ndrl/experiments/fit_model.hpp"
+#include "ndrl/experiments/mujoco_planning.hpp"
 
 namespace ndrl::experiments {
 
-std::vector<std::string> experiment_names() { return {"cartpole-transition", "cartpole-policy-in-model", "cartpole-adaptation", "fit-model"}; }
+std::vector<std::string> experiment_names() { return {"cartpole-transition", "cartpole-policy-in-model", "cartpole-adaptation", "mujoco-planning", "fit-model"}; }
 
 std::filesystem::path run_experiment(const Config& config, const std::string& out) {
   const YAML::Node& root = config.root();
@@ -40,6 +41,16 @@ std::filesystem::path run_experiment(const Config& config, const std::string& ou
     const auto c = resolve_cartpole_adaptation_config(root);
     const auto dir = run_dir(c.fit.seed);
     run_cartpole_adaptation(c, dir);
+    return dir;
+  }
+  if (name == "mujoco-planning") {
+    const auto c = resolve_mujoco_planning_config(root);
+    // configs/mujoco/<setting>/<method>.yaml -> runs/<setting>-<method>-<seed>
+    const auto source = std::filesystem::path(config.source());
+    const auto dir = !out.empty() ? std::filesystem::path(out)
+                                  : std::filesystem::path("runs") / (source.parent_path().filename().string() + "-" +
+                                                                     source.stem().string() + "-" + std::to_string(c.fit.seed));
+    run_mujoco_planning(c, dir);
     return dir;
   }
   if (name == "fit-model") {

@@ -2,6 +2,8 @@
 
 #include <torch/torch.h>
 
+#include "ndrl/core/error.hpp"
+
 namespace ndrl::train {
 
 WindowSet WindowSet::index(const at::Tensor& rows) const { return {obs.index_select(0, rows), actions.index_select(0, rows)}; }
@@ -119,6 +121,48 @@ WindowSet WindowBuffer::sample(int batch, at::Generator& gen) const {
   const auto n = std::min<std::int64_t>(batch, size_);
   const auto rows = torch::randperm(size_, gen, torch::kLong).slice(0, 0, n);
   return {obs_.index_select(0, rows), actions_.index_select(0, rows)};
+}
+
+WindowBuffer::State WindowBuffer::state() const {
+  return {obs_.slice(0, 0, size_).clone(), actions_.slice(0, 0, size_).clone(),
+          torch::tensor({static_cast<std::int64_t>(capacity_), static_cast<std::int64_t>(length_), size_, next_}, torch::kLong)};
+}
+
+void WindowBuffer::restore(const State& s) {
+  const auto bad = [](const std::string& what) { throw BadInput("window buffer checkpoint: " + what); };
+  if (!s.meta.defined() || s.meta.numel() != 4 || s.meta.scalar_type() != torch::kLong) bad("no [capacity, length, size, next] record");
+  const auto meta = s.meta.contiguous();
+  const std::int64_t* m = meta.data_ptr<std::int64_t>();
+  if (m[0] != capacity_ || m[1] != length_) bad("capacity or window length differs from this buffer's");
+  if (m[2] < 0 || m[2] > capacity_ || m[3] < 0 || m[3] >= capacity_) bad("inconsistent size and next position");
+  if (s.obs.dim() != 3 || s.obs.size(0) != m[2] || s.obs.size(2) != obs_dim_ || s.actions.dim() != 3 ||
+      s.actions.size(0) != m[2] || s.actions.size(2) != act_dim_)
+    bad("stored windows have other dims");
+  obs_.slice(0, 0, m[2]).copy_(s.obs);
+  actions_.slice(0, 0, m[2]).copy_(s.actions);
+  size_ = m[2];
+  next_ = m[3];
+}
+
+void warm_up(envs::Env& env, int steps, double val_ratio, int T, nn::RunningNormalizer& stats, WindowBuffer& train,
+             WindowBuffer& val, Rng& rng, const StepCallback& on_step) {
+  const auto& spec = env.spec();
+  int done = 0;
+  while (done < steps) {
+    Episode ep;
+    ep.obs.push_back(env.reset());
+    while (done < steps) {
+      stats.push(ep.obs.back());
+      const envs::Action a = envs::uniform_action(spec, rng);
+      const auto r = env.step(a);
+      if (on_step) on_step(ep.obs.back(), a, r);
+      ep.actions.push_back(a);
+      ep.obs.push_back(r.obs);
+      ++done;
+      if (r.terminated || r.truncated) break;
+    }
+    store_episode(ep, T, val_ratio, /*tail_to_train=*/true, train, val, rng);
+  }
 }
 
 void store_episode(const Episode& ep, int T, double val_ratio, bool tail_to_train, WindowBuffer& train,

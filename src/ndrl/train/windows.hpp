@@ -8,6 +8,7 @@
 #include <ATen/core/Tensor.h>
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "ndrl/core/rng.hpp"
@@ -71,6 +72,15 @@ class WindowBuffer {
   // `batch` windows drawn uniformly without replacement (min(batch, size)).
   WindowSet sample(int batch, at::Generator& gen) const;
 
+  // The contents for a checkpoint: the filled rows in storage order and meta = [capacity,
+  // length, size, next], so a restored buffer is the same ring.
+  struct State {
+    at::Tensor obs, actions, meta;
+  };
+  State state() const;
+  // A state of another capacity, length or dims is BadInput.
+  void restore(const State& state);
+
  private:
   int capacity_, length_, obs_dim_, act_dim_;
   std::int64_t size_ = 0, next_ = 0;
@@ -80,6 +90,15 @@ class WindowBuffer {
 // Routes an episode's windows (spec §2.3): all block windows of the episode go to validation
 // with probability val_ratio (one draw per episode), else to train; the tail window goes to
 // train when tail_to_train (the authors' code), else it follows the blocks.
+// Called for every warm-up step: o_t, a_t and the env's answer.
+using StepCallback = std::function<void(const envs::Obs& obs, const envs::Action& action, const envs::StepResult& r)>;
+
+// The MuJoCo random-policy warm-up (mujoco-pipeline.md §1, §2): whole uniform-random episodes
+// until `steps` env steps are spent (the last one cut at the budget), pushing o_t into `stats`
+// at every step and routing each episode's windows with `val_ratio` (tail windows to train).
+void warm_up(envs::Env& env, int steps, double val_ratio, int T, nn::RunningNormalizer& stats, WindowBuffer& train,
+             WindowBuffer& val, Rng& rng, const StepCallback& on_step = {});
+
 void store_episode(const Episode& ep, int T, double val_ratio, bool tail_to_train, WindowBuffer& train,
                    WindowBuffer& val, Rng& rng);
 

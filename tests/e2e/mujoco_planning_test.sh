@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# mujoco-planning end to end on a tiny budget: every method on stochastic hopper writes its
+# promised files; a run killed mid-way and restarted ends with the same evaluation returns as
+# an uninterrupted run.
+set -u
+ndrl="$1"; root="$2"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+tiny=(epochs=2 epoch_length=60 max_episode_steps=40 warmup_train_steps=120 warmup_val_steps=60 eval_episodes=3
+      planning.population=24 planning.horizon=3 ode_fit.max_epochs=2 wgan.iterations=4 wgan.later_iterations=2
+      sac.batch=16 env.fluid_density=1)
+for m in sac ode sde lode lsde; do
+  if ! "$ndrl" run "$root/configs/mujoco/hopper/$m.yaml" --out "$tmp/$m" "${tiny[@]}" >"$tmp/$m.log" 2>&1; then
+    fail "$m:"; tail -5 "$tmp/$m.log"; continue
+  fi
+  for f in config.yaml log.txt metrics.csv eval.csv checkpoints/manifest.yaml; do
+    [ -s "$tmp/$m/$f" ] || fail "$m: $f missing or empty"
+  done
+  # 2 evaluations of 3 episodes at 60 and 120 counted env steps.
+  rows=$(awk -F, 'NR > 1' "$tmp/$m/eval.csv" | wc -l)
+  [ "$rows" -eq 6 ] || fail "$m: eval.csv has $rows rows, want 6"
+  awk -F, 'NR > 1 && !($1 == 60 || $1 == 120) {bad = 1} END {exit bad}' "$tmp/$m/eval.csv" || fail "$m: eval steps"
+  grep -q "phase: done" "$tmp/$m/checkpoints/manifest.yaml" || fail "$m: manifest not done"
+  grep -q ',eval,mean_return,' "$tmp/$m/metrics.csv" || fail "$m: no eval metric"
+  [ "$m" = sac ] || grep -q ',time,seconds_per_1000_steps,' "$tmp/$m/metrics.csv" || fail "$m: no timing metric"
+done
+grep -q ',gan,critic_loss,' "$tmp/lsde/metrics.csv" || fail "lsde: no GAN losses"
+grep -q ',lode,val_loss,' "$tmp/lode/metrics.csv" || fail "lode: no ELBO validation loss"
+
+# Kill and resume: the same command after SIGKILL continues from the last checkpoint.
+long=("${tiny[@]}" epochs=4)
+"$ndrl" run "$root/configs/mujoco/hopper/sde.yaml" --out "$tmp/whole" "${long[@]}" >"$tmp/whole.log" 2>&1 || fail "whole run"
+"$ndrl" run "$root/configs/mujoco/hopper/sde.yaml" --out "$tmp/killed" "${long[@]}" >"$tmp/killed.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do
+  grep -q "epochs_done: 2" "$tmp/killed/checkpoints/manifest.yaml" 2>/dev/null && break
+  sleep 0.1
+done
+kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+grep -q "phase: done" "$tmp/killed/checkpoints/manifest.yaml" && echo "note: the run finished before it was killed"
+"$ndrl" run "$root/configs/mujoco/hopper/sde.yaml" --out "$tmp/killed" "${long[@]}" >"$tmp/resumed.log" 2>&1 || fail "resume"
+grep -q "resuming after epoch" "$tmp/killed/log.txt" || fail "the rerun did not resume from a checkpoint"
+cmp -s "$tmp/whole/eval.csv" "$tmp/killed/eval.csv" || { fail "resumed eval.csv differs from the uninterrupted run"; diff "$tmp/whole/eval.csv" "$tmp/killed/eval.csv" | head; }
+[ "$(grep -c ',eval,mean_return,' "$tmp/killed/metrics.csv")" -eq 4 ] || fail "resumed metrics.csv does not hold 4 evaluations"
+
+if "$ndrl" plot "$tmp/whole" >"$tmp/plot" 2>&1; then
+  [ -s "$tmp/whole/figures/learning_curve.png" ] || fail "figure learning_curve missing"
+else
+  fail "plot:"; cat "$tmp/plot"
+fi
+[ "$failures" -eq 0 ] && echo "mujoco-planning tests: all passed" || echo "mujoco-planning tests: $failures failed"
+exit $((failures > 0))
