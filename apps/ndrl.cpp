@@ -18,6 +18,8 @@
 #include "ndrl/envs/rollout.hpp"
 #include "ndrl/experiments/fit_model.hpp"
 #include "ndrl/experiments/registry.hpp"
+#include "ndrl/experiments/sweep.hpp"
+#include "ndrl/experiments/sweep_aggregate.hpp"
 
 namespace {
 
@@ -165,8 +167,25 @@ int cmd_run(const std::string& config_path, const std::string& out, const std::v
 }
 
 // Figures are drawn by the matplotlib scripts shipped in share/ndrl/tools/plot, one per
-// experiment, with Debian's python3 (another python3 may come first on PATH).
+// experiment (sweep.py for a sweep directory), with Debian's python3 (another python3 may come
+// first on PATH).
+int run_plot_script(const std::string& name, const std::vector<std::string>& dirs, const std::string& out) {
+  const auto script = data_path("tools/plot") / (name + ".py");
+  if (!std::filesystem::exists(script)) throw BadInput("plot: no figures are defined for experiment '" + name + "'");
+  const char* python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  std::string command = std::string(python) + " '" + script.string() + "'";
+  if (!out.empty()) command += " --out '" + out + "'";
+  for (const auto& dir : dirs) command += " '" + dir + "'";
+  const int rc = std::system(command.c_str());
+  if (rc != 0) throw Error(ExitCode::failure, "plot: " + script.string() + " failed (status " + std::to_string(rc) + ")");
+  return 0;
+}
+
 int cmd_plot(const std::vector<std::string>& run_dirs, const std::string& out) {
+  if (run_dirs.size() == 1 && experiments::is_sweep_dir(run_dirs[0])) {
+    experiments::aggregate_sweep(experiments::load_sweep(run_dirs[0]));
+    return run_plot_script("sweep", run_dirs, out);
+  }
   std::string experiment;
   for (const auto& dir : run_dirs) {
     const auto config_file = std::filesystem::path(dir) / "config.yaml";
@@ -177,15 +196,26 @@ int cmd_plot(const std::vector<std::string>& run_dirs, const std::string& out) {
       throw BadInput("plot: '" + dir + "' is a " + name + " run, the others are " + experiment + " runs");
     experiment = name;
   }
-  const auto script = data_path("tools/plot") / (experiment + ".py");
-  if (!std::filesystem::exists(script)) throw BadInput("plot: no figures are defined for experiment '" + experiment + "'");
-  const char* python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  std::string command = std::string(python) + " '" + script.string() + "'";
-  if (!out.empty()) command += " --out '" + out + "'";
-  for (const auto& dir : run_dirs) command += " '" + dir + "'";
-  const int rc = std::system(command.c_str());
-  if (rc != 0) throw Error(ExitCode::failure, "plot: " + script.string() + " failed (status " + std::to_string(rc) + ")");
-  return 0;
+  return run_plot_script(experiment, run_dirs, out);
+}
+
+struct SweepArgs {
+  std::string file;
+  std::string launcher = "local";
+  int jobs = 0;
+  bool dry_run = false;
+  std::string out;
+  std::string dir;  // of `sweep status` and `sweep run-cell`
+  int cell = 0;
+};
+
+int cmd_sweep(const SweepArgs& args, const std::string& log_level) {
+  if (args.file.empty()) throw BadInput("sweep: give a sweep file (ndrl sweep SWEEP.yaml), or `ndrl sweep status DIR`");
+  const auto spec = experiments::read_sweep_file(args.file);
+  const bool create = !(args.dry_run && args.launcher == "local");
+  const auto sweep = experiments::open_sweep(spec, args.out, create);
+  if (args.launcher == "slurm") return experiments::submit_sweep_slurm(sweep, {log_level, args.dry_run});
+  return experiments::run_sweep_local(sweep, {args.jobs, log_level, args.dry_run});
 }
 
 }  // namespace
@@ -257,6 +287,32 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("run_dirs", plot_dirs, "Run directories of one experiment")->required();
   plot_cmd->add_option("--out", plot_out, "Figure directory (default <first run dir>/figures)");
 
+  SweepArgs sweep;
+  auto* sweep_cmd = app.add_subcommand(
+      "sweep",
+      "Run an experiment over a grid of overrides (seeds, envs, methods) from a sweep file: one run directory per "
+      "cell under the sweep directory, an index sweep.csv; on this machine (a process pool) or as one Slurm job "
+      "array. Rerunning skips finished cells and resumes the rest; `ndrl plot SWEEP_DIR` aggregates the seeds");
+  sweep_cmd->add_option("sweep_file", sweep.file, "Sweep file (YAML), e.g. configs/sweeps/cartpole-transition.yaml");
+  sweep_cmd->add_option("--launcher", sweep.launcher, "local (a process pool here) or slurm (sbatch one job array)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"local", "slurm"}));
+  sweep_cmd->add_option("--jobs", sweep.jobs,
+                        "Local: cells at once (default: cores / resources.cpus, at least 1); each cell gets "
+                        "max(1, cores / jobs) LibTorch threads");
+  sweep_cmd->add_flag("--dry-run", sweep.dry_run,
+                      "Print the cells and do nothing (slurm: write the script without submitting it)");
+  sweep_cmd->add_option("--out", sweep.out, "Sweep directory (default runs/sweeps/<name>)");
+  sweep_cmd->require_subcommand(0, 1);
+  auto* sweep_status_cmd = sweep_cmd->add_subcommand(
+      "status", "Each cell's state from its run directory, with squeue/sacct's view of a submitted Slurm job");
+  sweep_status_cmd->add_option("dir", sweep.dir, "Sweep directory")->required();
+  auto* sweep_cell_cmd = sweep_cmd->add_subcommand(
+      "run-cell", "Run one cell of a sweep directory and record its status (what each launcher's task runs)");
+  sweep_cell_cmd->add_option("dir", sweep.dir, "Sweep directory")->required();
+  sweep_cell_cmd->add_option("cell", sweep.cell, "Cell index (sweep.csv)")->required();
+  sweep_cell_cmd->group("");
+
   auto* doctor_cmd = app.add_subcommand(
       "doctor", "Report LibTorch, MuJoCo, the live BLAS, threads and a matmul GFLOP/s; exit 1 on the reference BLAS");
 
@@ -281,6 +337,10 @@ int main(int argc, char** argv) {
     if (*fit_cmd) return cmd_fit_model(fit);
     if (*run_cmd) return cmd_run(run_config, run_out, run_overrides);
     if (*plot_cmd) return cmd_plot(plot_dirs, plot_out);
+    if (*sweep_status_cmd) return experiments::print_sweep_status(experiments::load_sweep(sweep.dir));
+    if (*sweep_cell_cmd)
+      return experiments::run_sweep_cell(experiments::load_sweep(sweep.dir), sweep.cell, threads, log_level);
+    if (*sweep_cmd) return cmd_sweep(sweep, log_level);
     if (*sample_cmd) {
       sample.actions_csv = sample_actions;
       sample.out = sample_out;

@@ -22,9 +22,10 @@ std::vector<std::string> split_line(const std::string& line) {
 }
 }  // namespace
 
-CsvTable read_numeric_csv(const std::filesystem::path& path) {
+TextCsv read_text_csv(const std::filesystem::path& path) {
   std::istringstream in(read_file(path));
-  CsvTable table;
+  TextCsv table;
+  table.source = path;
   std::string line;
   std::size_t line_no = 0;
   while (std::getline(in, line)) {
@@ -38,20 +39,46 @@ CsvTable read_numeric_csv(const std::filesystem::path& path) {
     if (cells.size() != table.header.size())
       throw BadInput(path.string() + ":" + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
                      " values, the header has " + std::to_string(table.header.size()));
+    table.rows.push_back(std::move(cells));
+    table.line_numbers.push_back(line_no);
+  }
+  if (table.header.empty()) throw BadInput(path.string() + ": empty file, expected a header row");
+  return table;
+}
+
+std::size_t TextCsv::column(const std::string& name) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return i;
+  std::string names;
+  for (const auto& h : header) names += (names.empty() ? "" : ",") + h;
+  throw BadInput(source.string() + ": no column '" + name + "' (header: " + names + ")");
+}
+
+CsvTable read_numeric_csv(const std::filesystem::path& path) {
+  const TextCsv text = read_text_csv(path);
+  CsvTable table;
+  table.header = text.header;
+  for (std::size_t r = 0; r < text.rows.size(); ++r) {
     std::vector<double> row;
-    for (std::size_t i = 0; i < cells.size(); ++i) {
+    for (std::size_t i = 0; i < text.rows[r].size(); ++i) {
       double v = 0.0;
-      const auto& c = cells[i];
-      const auto r = std::from_chars(c.data(), c.data() + c.size(), v);
-      if (r.ec != std::errc() || r.ptr != c.data() + c.size())
-        throw BadInput(path.string() + ":" + std::to_string(line_no) + ": column '" + table.header[i] +
-                       "' = '" + c + "' is not a number");
+      const auto& c = text.rows[r][i];
+      const auto result = std::from_chars(c.data(), c.data() + c.size(), v);
+      if (result.ec != std::errc() || result.ptr != c.data() + c.size())
+        throw BadInput(path.string() + ":" + std::to_string(text.line_numbers[r]) + ": column '" + table.header[i] + "' = '" + c +
+                       "' is not a number");
       row.push_back(v);
     }
     table.rows.push_back(std::move(row));
   }
-  if (table.header.empty()) throw BadInput(path.string() + ": empty file, expected a header row");
   return table;
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
 }
 
 std::string format_double(double value) {

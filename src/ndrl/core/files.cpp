@@ -51,6 +51,19 @@ std::string read_file(const fs::path& path) {
   return text.str();
 }
 
+std::string first_line_difference(const std::string& existing, const std::string& proposed) {
+  std::istringstream sa(existing), sb(proposed);
+  std::string la, lb;
+  while (true) {
+    const bool ga = static_cast<bool>(std::getline(sa, la));
+    const bool gb = static_cast<bool>(std::getline(sb, lb));
+    if (!ga && !gb) return "";
+    if (!ga) la = "<end>";
+    if (!gb) lb = "<end>";
+    if (la != lb) return "'" + la + "' there, '" + lb + "' here";
+  }
+}
+
 fs::path executable_dir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);

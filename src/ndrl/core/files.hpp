@@ -14,6 +14,10 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
 // The whole file; BadInput naming the path if it cannot be read.
 std::string read_file(const std::filesystem::path& path);
 
+// The first line where two texts differ, as "'<existing line>' there, '<proposed line>' here"
+// (for refusing a directory that holds another config); "" when they are equal.
+std::string first_line_difference(const std::string& existing, const std::string& proposed);
+
 // Directory of the running executable (from /proc/self/exe).
 std::filesystem::path executable_dir();
 

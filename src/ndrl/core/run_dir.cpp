@@ -1,27 +1,10 @@
 #include "ndrl/core/run_dir.hpp"
 
-#include <sstream>
-
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/files.hpp"
 
 namespace ndrl {
 namespace fs = std::filesystem;
-
-namespace {
-std::string first_difference(const std::string& a, const std::string& b) {
-  std::istringstream sa(a), sb(b);
-  std::string la, lb;
-  while (true) {
-    const bool ga = static_cast<bool>(std::getline(sa, la));
-    const bool gb = static_cast<bool>(std::getline(sb, lb));
-    if (!ga && !gb) return "";
-    if (!ga) la = "<end>";
-    if (!gb) lb = "<end>";
-    if (la != lb) return "'" + la + "' there, '" + lb + "' here";
-  }
-}
-}  // namespace
 
 RunDir RunDir::open(const fs::path& path, const std::string& resolved_config_yaml) {
   RunDir dir;
@@ -31,7 +14,7 @@ RunDir RunDir::open(const fs::path& path, const std::string& resolved_config_yam
     const std::string existing = read_file(config);
     if (existing != resolved_config_yaml)
       throw BadInput("run directory '" + path.string() + "' holds another config (" +
-                     first_difference(existing, resolved_config_yaml) +
+                     first_line_difference(existing, resolved_config_yaml) +
                      "); use another --out or remove it");
     dir.resumed_ = true;
   } else if (fs::exists(path) && !fs::is_directory(path)) {

@@ -64,6 +64,16 @@ double normal_quantile(double p) {
   return 0.5 * (lo + hi);
 }
 
+namespace {
+// Linear interpolation between order statistics (numpy's default quantile).
+double sorted_quantile(const std::vector<double>& values, double q) {
+  const double pos = q * static_cast<double>(values.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const auto hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+}  // namespace
+
 Interval bootstrap(double (*statistic)(std::vector<double>, std::vector<double>), const std::vector<double>& x,
                    const std::vector<double>& y, int resamples, double level, Rng& rng) {
   Interval out;
@@ -77,12 +87,6 @@ Interval bootstrap(double (*statistic)(std::vector<double>, std::vector<double>)
     values.push_back(statistic(bx, by));
   }
   std::sort(values.begin(), values.end());
-  auto quantile = [&](double q) {
-    const double pos = q * static_cast<double>(values.size() - 1);
-    const auto lo = static_cast<std::size_t>(std::floor(pos));
-    const auto hi = std::min(lo + 1, values.size() - 1);
-    return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
-  };
   // Bias-corrected percentile interval (Efron's BC): a distance between two resampled samples
   // is biased upward (duplicated points), so the plain percentile interval often excludes the
   // estimate itself. z0 measures that shift and moves the percentiles back.
@@ -94,9 +98,26 @@ Interval bootstrap(double (*statistic)(std::vector<double>, std::vector<double>)
   const double z0 = normal_quantile(p0), za = normal_quantile((1 - level) / 2);
   // When nearly every resample lies above the estimate (distances near 0) the correction
   // saturates and the interval can miss the estimate; it is then extended to include it.
-  out.low = std::min(quantile(normal_cdf(2 * z0 + za)), out.estimate);
-  out.high = std::max(quantile(normal_cdf(2 * z0 - za)), out.estimate);
+  out.low = std::min(sorted_quantile(values, normal_cdf(2 * z0 + za)), out.estimate);
+  out.high = std::max(sorted_quantile(values, normal_cdf(2 * z0 - za)), out.estimate);
   out.bias = std::accumulate(values.begin(), values.end(), 0.0) / b - out.estimate;
+  return out;
+}
+
+Interval bootstrap(double (*statistic)(std::vector<double>), const std::vector<double>& x, int resamples,
+                   double level, Rng& rng) {
+  if (x.empty() || resamples < 1) throw Error(ExitCode::failure, "bootstrap of an empty sample or with no resamples");
+  Interval out;
+  out.estimate = statistic(x);
+  std::vector<double> values(static_cast<std::size_t>(resamples)), bx(x.size());
+  for (auto& value : values) {
+    for (auto& v : bx) v = x[rng.below(x.size())];
+    value = statistic(bx);
+  }
+  std::sort(values.begin(), values.end());
+  out.low = sorted_quantile(values, (1 - level) / 2);
+  out.high = sorted_quantile(values, (1 + level) / 2);
+  out.bias = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(resamples) - out.estimate;
   return out;
 }
 

@@ -27,6 +27,12 @@ struct Interval {
 Interval bootstrap(double (*statistic)(std::vector<double>, std::vector<double>), const std::vector<double>& x,
                    const std::vector<double>& y, int resamples, double level, Rng& rng);
 
+// The statistic on x and its percentile bootstrap interval at `level` (x resampled with
+// replacement `resamples` times from `rng`), as rliable reports the interquartile mean of a few
+// seeds (Agarwal et al., 2021).
+Interval bootstrap(double (*statistic)(std::vector<double>), const std::vector<double>& x, int resamples,
+                   double level, Rng& rng);
+
 double normal_cdf(double z);
 double normal_quantile(double p);  // inverse of normal_cdf, p in (0, 1)
 

@@ -9,7 +9,7 @@ namespace ndrl::experiments {
 
 std::vector<std::string> experiment_names() { return {"cartpole-transition", "cartpole-policy-in-model", "fit-model"}; }
 
-std::filesystem::path run_experiment(const Config& config, const std::string& out) {
+PreparedRun prepare_experiment(const Config& config, const std::string& out) {
   const YAML::Node& root = config.root();
   if (!root["experiment"] || !root["experiment"].IsScalar())
     throw BadInput("config '" + config.source() + "' names no experiment (add `experiment: NAME`; known: " +
@@ -26,24 +26,27 @@ std::filesystem::path run_experiment(const Config& config, const std::string& ou
   if (name == "cartpole-transition") {
     const auto c = resolve_cartpole_transition_config(root);
     const auto dir = run_dir(c.fit.seed);
-    run_cartpole_transition(c, dir);
-    return dir;
+    return {name, dir, [c, dir] { run_cartpole_transition(c, dir); }};
   }
   if (name == "cartpole-policy-in-model") {
     const auto c = resolve_cartpole_policy_in_model_config(root);
     const auto dir = run_dir(c.fit.seed);
-    run_cartpole_policy_in_model(c, dir);
-    return dir;
+    return {name, dir, [c, dir] { run_cartpole_policy_in_model(c, dir); }};
   }
   if (name == "fit-model") {
     YAML::Node rest = YAML::Clone(root);
     rest.remove("experiment");
     const auto c = resolve_fit_model_config(rest);
     const auto dir = run_dir(c.seed);
-    run_fit_model(c, dir);
-    return dir;
+    return {name, dir, [c, dir] { run_fit_model(c, dir); }};
   }
   throw_unknown_name("experiment", name, experiment_names());
+}
+
+std::filesystem::path run_experiment(const Config& config, const std::string& out) {
+  const PreparedRun prepared = prepare_experiment(config, out);
+  prepared.run();
+  return prepared.dir;
 }
 
 }  // namespace ndrl::experiments
