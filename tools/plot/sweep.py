@@ -1,0 +1,88 @@
+"""Figures of a sweep directory, from the summary.csv and curves.csv that `ndrl plot SWEEP_DIR`
+has just written (the numbers are computed in C++; this script only draws them).
+
+curve_<metric>: mean +- std across seeds against x, one line per group (the cells that differ
+only in their seed), shaded as in the paper. Metrics a/b/c are drawn one figure per a, one panel
+per c, one line per (b, group); a group with an env=... setting gets a panel of its own env.
+iqm: the interquartile mean with its bootstrap interval for every scalar metric that is not a
+point of a curve (e.g. each policy's return), one row per (group, metric).
+"""
+import argparse
+from collections import OrderedDict
+import os
+
+import numpy as np
+
+from common import plt, read_csv, save
+
+
+def parse_args():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("sweep_dir", nargs=1, help="sweep directory (holds sweep.yaml, summary.csv, curves.csv)")
+    parser.add_argument("--out", help="figure directory (default <sweep dir>/figures)")
+    args = parser.parse_args()
+    args.sweep_dir = args.sweep_dir[0]
+    args.out = args.out or os.path.join(args.sweep_dir, "figures")
+    os.makedirs(args.out, exist_ok=True)
+    return args
+
+
+def env_of(group):
+    for setting in group.split(" "):
+        if setting.startswith("env="):
+            return setting[4:]
+    return None
+
+
+def draw_curves(rows, out_dir):
+    # figure -> panel -> line -> [(x, mean, std)]
+    figures = OrderedDict()
+    for r in rows:
+        parts = r["metric"].split("/")
+        figure = parts[0]
+        panel = parts[-1] if len(parts) > 2 else (env_of(r["group"]) or "")
+        line = "/".join(parts[1:-1] if len(parts) > 2 else parts[1:])
+        line = f"{line} {r['group']}".strip() if r["group"] != "all" else (line or "all")
+        figures.setdefault(figure, OrderedDict()).setdefault(panel, OrderedDict()).setdefault(line, []).append(
+            (float(r["x"]), float(r["mean"]), float(r["std"])))
+    for figure, panels in figures.items():
+        fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.2), squeeze=False)
+        for ax, (panel, lines) in zip(axes[0], panels.items()):
+            for line, points in lines.items():
+                x, mean, std = (np.array(v) for v in zip(*sorted(points)))
+                ax.plot(x, mean, marker="o", ms=3, label=line)
+                ax.fill_between(x, mean - std, mean + std, alpha=0.2)
+            ax.set_title(panel)
+            ax.set_ylabel(figure)
+        axes[0][0].legend(fontsize=7)
+        fig.suptitle(f"{figure}: mean +- std across seeds", fontsize=9)
+        save(fig, out_dir, "curve_" + figure.replace("/", "_"))
+
+
+def draw_iqm(rows, curve_metrics, out_dir):
+    rows = [r for r in rows if not any(r["metric"].startswith(c + "/") for c in curve_metrics)]
+    if not rows:
+        return
+    labels = [r["metric"] + ("" if r["group"] == "all" else f" [{r['group']}]") for r in rows]
+    iqm = np.array([float(r["iqm"]) for r in rows])
+    low = np.array([float(r["iqm_low"]) for r in rows])
+    high = np.array([float(r["iqm_high"]) for r in rows])
+    fig, ax = plt.subplots(figsize=(6.5, 0.35 * len(rows) + 1.2))
+    y = np.arange(len(rows))[::-1]
+    ax.errorbar(iqm, y, xerr=[iqm - low, high - iqm], fmt="o", capsize=3)
+    ax.set_yticks(y)
+    ax.set_yticklabels(labels, fontsize=8)
+    ax.set_xlabel("interquartile mean across seeds (bootstrap interval)")
+    save(fig, out_dir, "iqm")
+
+
+def main():
+    args = parse_args()
+    curves = read_csv(os.path.join(args.sweep_dir, "curves.csv"))
+    summary = read_csv(os.path.join(args.sweep_dir, "summary.csv"))
+    draw_curves(curves, args.out)
+    draw_iqm(summary, {r["metric"] for r in curves}, args.out)
+
+
+if __name__ == "__main__":
+    main()
