@@ -38,3 +38,8 @@ set_tests_properties(e2e.cartpole_transition PROPERTIES LABELS "e2e")
 add_test(NAME e2e.cartpole_policy_in_model
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cartpole_policy_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
 set_tests_properties(e2e.cartpole_policy_in_model PROPERTIES LABELS "e2e")
+add_test(NAME e2e.sweep_local COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/sweep_local_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
+set_tests_properties(e2e.sweep_local PROPERTIES LABELS "e2e")
+# Starts a single-node Slurm cluster on localhost (root, slurm-wlm and munge); exit 77 = skipped.
+add_test(NAME e2e.sweep_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/sweep_slurm_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
+set_tests_properties(e2e.sweep_slurm PROPERTIES LABELS "e2e" SKIP_RETURN_CODE 77)

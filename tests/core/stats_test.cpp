@@ -76,4 +76,24 @@ TEST(Stats, InterquartileMeanByHand) {
   EXPECT_DOUBLE_EQ(population_std({1, 3}), 1.0);
 }
 
+
+TEST(Stats, OneSampleBootstrapOfTheMeanMatchesTheNormalInterval) {
+  // The mean of n = 400 draws of N(0, 1): its sampling sd is 1/20, so the 95% percentile
+  // interval is the estimate -+ 1.96/20 up to the bootstrap's own noise.
+  const auto x = gaussian(400, 0.0, 1.0, 11);
+  Rng rng(5);
+  const auto ci = bootstrap([](std::vector<double> v) { return mean(v); }, x, 4000, 0.95, rng);
+  EXPECT_DOUBLE_EQ(ci.estimate, mean(x));
+  EXPECT_NEAR(ci.estimate - ci.low, 1.96 / 20, 0.015);
+  EXPECT_NEAR(ci.high - ci.estimate, 1.96 / 20, 0.015);
+  EXPECT_NEAR(ci.bias, 0.0, 0.01);
+}
+
+TEST(Stats, OneSampleBootstrapOfAConstantIsThatConstant) {
+  Rng rng(1);
+  const auto ci = bootstrap(&interquartile_mean, {2.5, 2.5, 2.5}, 100, 0.95, rng);
+  EXPECT_EQ(ci.low, 2.5);
+  EXPECT_EQ(ci.high, 2.5);
+}
+
 }  // namespace ndrl::stats

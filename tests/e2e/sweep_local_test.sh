@@ -1,0 +1,147 @@
+#!/usr/bin/env bash
+# ndrl sweep with the local launcher on a tiny 4-cell cartpole-transition sweep: two cells at
+# once, a cell that fails (its directory holds another run's config) and one that crashes (its
+# ndrl run killed by SIGKILL) without stopping the rest, an interrupted launcher resumed by a
+# rerun that skips the finished cells, and `ndrl plot SWEEP_DIR` against a hand computation.
+set -u
+ndrl="$1"; root="$2"
+tmp=$(mktemp -d)
+launcher=""
+cleanup() {
+  [ -n "$launcher" ] && kill "$launcher" 2>/dev/null
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+out="$tmp/sweep"
+cells="$out/cells"
+state() { sed -n 's/^state: //p' "$cells/$1/sweep-status" 2>/dev/null; }
+field() { sed -n "s/^$2: //p" "$cells/$1/sweep-status" 2>/dev/null; }
+# wait_for SECONDS CONDITION...: polls every 0.1 s
+wait_for() {
+  local limit=$(($1 * 10)); shift
+  for ((i = 0; i < limit; i++)); do "$@" && return 0; sleep 0.1; done
+  return 1
+}
+
+cat >"$tmp/tiny.yaml" <<EOF
+base: $root/configs/cartpole/transition.yaml
+overrides:
+  data: {train_windows: 300, val_windows: 100, gan_windows: 300, ensemble_transitions: 2000}
+  ode_fit: {max_epochs: 3, val_every: 1}
+  wgan.iterations: 20
+  eval_windows: 40
+  bootstrap_resamples: 20
+  sample_paths: 10
+  ensemble: false
+grid: {seed: [0, 1, 2, 3]}
+aggregate: {bootstrap_resamples: 200}
+EOF
+
+# Bad input: an unknown grid key is caught for every cell before anything runs.
+printf 'base: %s\ngrid: {sed: [0, 1]}\n' "$root/configs/cartpole/transition.yaml" >"$tmp/typo.yaml"
+"$ndrl" sweep "$tmp/typo.yaml" --out "$tmp/typo" >"$tmp/typo.log" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "sweep cell 0 (sed=0): unknown config key 'sed'" "$tmp/typo.log" ||
+  { fail "typo sweep: rc=$rc"; cat "$tmp/typo.log"; }
+[ -e "$tmp/typo" ] && fail "the typo sweep created its directory"
+
+"$ndrl" sweep "$tmp/tiny.yaml" --out "$out" --jobs 2 --dry-run >"$tmp/dry.log" 2>&1 || fail "dry run"
+for c in 000-seed-0 001-seed-1 002-seed-2 003-seed-3; do grep -q "$c *pending" "$tmp/dry.log" || fail "dry run lacks $c"; done
+[ -e "$out" ] && fail "the dry run created the sweep directory"
+
+# Cell 3's directory already holds another run: its ndrl run refuses it (exit 2) at run time.
+mkdir -p "$cells/003-seed-3"
+printf 'experiment: cartpole-transition\nseed: 99\n' >"$cells/003-seed-3/config.yaml"
+
+# Run 1: interrupted with SIGTERM once cell 2 has started.
+"$ndrl" sweep "$tmp/tiny.yaml" --out "$out" --jobs 2 >"$tmp/run1.log" 2>&1 &
+launcher=$!
+both_running() { [ "$(state 000-seed-0)" = running ] && [ "$(state 001-seed-1)" = running ]; }
+wait_for 60 both_running || fail "cells 0 and 1 were never running at the same time"
+cell2_running() { [ "$(state 002-seed-2)" = running ]; }
+wait_for 120 cell2_running || fail "cell 2 never started"
+kill -TERM "$launcher"
+wait "$launcher"
+rc=$?
+launcher=""
+[ "$rc" -eq 143 ] || fail "interrupted launcher exited $rc, want 143 (128 + SIGTERM)"
+[ "$(state 002-seed-2)" = interrupted ] || fail "cell 2 is '$(state 002-seed-2)' after the interruption, want interrupted"
+grep -q "stopping" "$tmp/run1.log" || fail "the launcher did not say it stopped"
+sleep 0.5
+pgrep -f "$out" >/dev/null && fail "processes of the sweep survived the interruption: $(pgrep -af "$out")"
+done_before=()
+for c in 000-seed-0 001-seed-1; do
+  if [ "$(state $c)" = done ]; then done_before+=("$c"); cp "$cells/$c/sweep-status" "$tmp/$c.status"; cp "$cells/$c/stdout.log" "$tmp/$c.log"; fi
+done
+[ "${#done_before[@]}" -ge 1 ] || fail "no cell finished before the interruption"
+
+# Run 2: skips the finished cells, resumes the interrupted ones, marks cell 3 failed and goes on.
+"$ndrl" sweep "$tmp/tiny.yaml" --out "$out" --jobs 2 >"$tmp/run2.log" 2>&1
+rc=$?
+[ "$rc" -eq 1 ] || { fail "run 2 exited $rc, want 1 (a failed cell)"; cat "$tmp/run2.log"; }
+grep -q "1 failed: 003-seed-3" "$tmp/run2.log" || { fail "run 2 does not list the failed cell"; cat "$tmp/run2.log"; }
+for c in "${done_before[@]}"; do
+  cmp -s "$tmp/$c.status" "$cells/$c/sweep-status" && cmp -s "$tmp/$c.log" "$cells/$c/stdout.log" ||
+    fail "finished cell $c was run again"
+  grep -q "cell [0-9] ($c) started" "$tmp/run2.log" && fail "run 2 started finished cell $c"
+done
+for c in 000-seed-0 001-seed-1 002-seed-2; do [ "$(state $c)" = done ] || fail "cell $c is '$(state $c)' after run 2"; done
+[ "$(field 002-seed-2 attempt)" = 2 ] || fail "cell 2 attempt $(field 002-seed-2 attempt), want 2 (resumed)"
+[ "$(state 003-seed-3)" = failed ] && [ "$(field 003-seed-3 exit_code)" = 2 ] || fail "cell 3: $(cat "$cells/003-seed-3/sweep-status")"
+grep -q "holds another config" "$cells/003-seed-3/stdout.log" || fail "cell 3's log lacks its error"
+grep -q '^3,cells/003-seed-3,.*,seed=3,failed,2,' "$out/sweep.csv" || { fail "sweep.csv row of cell 3"; cat "$out/sweep.csv"; }
+
+# Run 3: cell 3 now runs, and its ndrl run is killed (a crash): marked failed, signal 9.
+rm "$cells/003-seed-3/config.yaml"
+"$ndrl" sweep "$tmp/tiny.yaml" --out "$out" --jobs 2 >"$tmp/run3.log" 2>&1 &
+launcher=$!
+child_of_cell3() { pgrep -f -- "--out $cells/003-seed-3" >/dev/null; }
+wait_for 30 child_of_cell3 || fail "cell 3's ndrl run never started"
+pkill -KILL -f -- "--out $cells/003-seed-3"
+wait "$launcher"
+rc=$?
+launcher=""
+[ "$rc" -eq 1 ] || fail "run 3 exited $rc, want 1"
+[ "$(state 003-seed-3)" = failed ] && [ "$(field 003-seed-3 signal)" = 9 ] || fail "crashed cell 3: $(cat "$cells/003-seed-3/sweep-status")"
+grep -q "killed by signal 9" "$tmp/run3.log" || fail "run 3 does not report the signal"
+
+# Run 4: everything done; a further run has nothing to do.
+"$ndrl" sweep "$tmp/tiny.yaml" --out "$out" --jobs 2 >"$tmp/run4.log" 2>&1 || { fail "run 4"; cat "$tmp/run4.log"; }
+grep -q "4/4 cells done" "$tmp/run4.log" || fail "run 4: $(tail -1 "$tmp/run4.log")"
+"$ndrl" sweep "$tmp/tiny.yaml" --out "$out" >"$tmp/run5.log" 2>&1 && grep -q "(4 done, 0 to run)" "$tmp/run5.log" ||
+  fail "run 5 had work to do: $(head -1 "$tmp/run5.log")"
+"$ndrl" sweep status "$out" >"$tmp/status.log" 2>&1 && grep -q "4 cells: 4 done" "$tmp/status.log" ||
+  { fail "sweep status"; cat "$tmp/status.log"; }
+# Another sweep in the same directory is refused.
+sed 's/seed: \[0, 1, 2, 3\]/seed: [0, 1]/' "$tmp/tiny.yaml" >"$tmp/other.yaml"
+"$ndrl" sweep "$tmp/other.yaml" --out "$out" >"$tmp/other.log" 2>&1
+[ $? -eq 2 ] && grep -q "holds another sweep" "$tmp/other.log" || fail "another sweep was not refused: $(cat "$tmp/other.log")"
+
+# Aggregation: summary.csv's row for W1 of the N-ODE's x at t=3, recomputed from the four
+# cells' distribution_match.csv (mean, population std, IQM of 4 = mean of the middle two).
+if "$ndrl" plot "$out" >"$tmp/plot.log" 2>&1; then
+  for f in summary.csv curves.csv figures/curve_w1.png figures/curve_w1.pdf figures/curve_energy.png; do
+    [ -s "$out/$f" ] || fail "$f missing"
+  done
+  values=$(for c in 000-seed-0 001-seed-1 002-seed-2 003-seed-3; do
+    awk -F, '$1 == "ode" && $3 == "x" && $4 == 3 {print $6}' "$cells/$c/distribution_match.csv"; done | sort -g)
+  row=$(grep '^all,w1/ode/x/t=3,' "$out/summary.csv")
+  echo "$values" | awk -v row="$row" '
+    {v[NR] = $1; s += $1}
+    END {
+      split(row, r, ","); m = s / NR; for (i = 1; i <= NR; i++) q += (v[i] - m) ^ 2; sd = sqrt(q / NR)
+      iqm = (v[2] + v[3]) / 2
+      ok = NR == 4 && r[3] == 4 && (r[4] - m) ^ 2 < 1e-20 && (r[5] - sd) ^ 2 < 1e-20 && (r[6] - iqm) ^ 2 < 1e-20 &&
+           r[7] <= r[6] && r[6] <= r[8] && r[7] >= v[1] && r[8] <= v[4]
+      if (!ok) { printf "summary row %s, want n=4 mean=%.17g std=%.17g iqm=%.17g\n", row, m, sd, iqm; exit 1 }
+    }' || fail "summary.csv does not match the hand computation"
+  rows=$(($(wc -l <"$out/summary.csv") - 1))
+  [ "$rows" -eq 80 ] || fail "summary.csv has $rows rows, want 2 distances x 2 models x 4 dims x 5 times"
+else
+  fail "plot:"; cat "$tmp/plot.log"
+fi
+
+[ "$failures" -eq 0 ] && echo "sweep local tests: all passed" || echo "sweep local tests: $failures failed"
+exit $((failures > 0))
