@@ -47,6 +47,15 @@ rc=$?
   { fail "typo sweep: rc=$rc"; cat "$tmp/typo.log"; }
 [ -e "$tmp/typo" ] && fail "the typo sweep created its directory"
 
+# The shipped sweep files parse and every cell's config validates (a dry run starts nothing);
+# one whose base configs have not landed yet says so.
+for f in "$root"/configs/sweeps/*.yaml; do
+  if ! (cd "$root" && "$ndrl" sweep "$f" --dry-run --out "$tmp/shipped") >"$tmp/shipped.log" 2>&1; then
+    grep -q "must be a config file" "$tmp/shipped.log" && echo "note: $(basename "$f") waits for a config: $(cat "$tmp/shipped.log")" ||
+      { fail "$(basename "$f"):"; cat "$tmp/shipped.log"; }
+  fi
+done
+
 "$ndrl" sweep "$tmp/tiny.yaml" --out "$out" --jobs 2 --dry-run >"$tmp/dry.log" 2>&1 || fail "dry run"
 for c in 000-seed-0 001-seed-1 002-seed-2 003-seed-3; do grep -q "$c *pending" "$tmp/dry.log" || fail "dry run lacks $c"; done
 [ -e "$out" ] && fail "the dry run created the sweep directory"
