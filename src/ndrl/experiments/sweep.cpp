@@ -764,8 +764,8 @@ int submit_sweep_slurm(const Sweep& sweep, const SlurmOptions& options) {
 }
 
 int print_sweep_status(const Sweep& sweep) {
-  // Slurm's view of the recorded job, per cell: squeue for queued and running tasks, sacct (when
-  // accounting is on) for the rest.
+  // Slurm's view of the recorded job, per cell: squeue (-r: one line per array task, pending
+  // ones included) for queued and running tasks, sacct (when accounting is on) for the rest.
   std::map<int, std::string> slurm_state;
   const std::string job_id = recorded_job_id(sweep);
   if (!job_id.empty()) {
@@ -776,15 +776,7 @@ int print_sweep_status(const Sweep& sweep) {
       const auto underscore = job_task.find('_');
       if (underscore == std::string::npos || job_task.substr(0, underscore) != job_id) return;
       const std::string task = job_task.substr(underscore + 1);
-      if (task.empty() || task.find_first_not_of("0123456789") != std::string::npos) {
-        // A pending range such as 12_[2-3%2]: every task in it is pending.
-        const auto dash = task.find('-');
-        if (task.size() < 2 || task[0] != '[' || dash == std::string::npos) return;
-        const int lo = std::atoi(task.c_str() + 1), hi = std::atoi(task.c_str() + dash + 1);
-        for (int t = lo; t <= hi && t < static_cast<int>(task_cell.size()); ++t)
-          slurm_state.emplace(task_cell[static_cast<std::size_t>(t)], state);
-        return;
-      }
+      if (task.empty() || task.find_first_not_of("0123456789") != std::string::npos) return;
       const int t = std::atoi(task.c_str());
       if (t < static_cast<int>(task_cell.size())) slurm_state.emplace(task_cell[static_cast<std::size_t>(t)], state);
     };
