@@ -1,4 +1,4 @@
-# The paper's adaptation grid: the deterministic and stochastic source settings, each
+# The paper's adaptation grid (Fig. 4a-b): the deterministic and stochastic source settings, each
 # adapted to the target pole lengths its config lists, over seeds 0-3. curves.csv holds each
 # policy's return against the pole length (mean +- std across seeds).
 grid:

@@ -1,13 +1,14 @@
 #include "ndrl/experiments/registry.hpp"
 
 #include "ndrl/core/error.hpp"
+#include "ndrl/experiments/cartpole_adaptation.hpp"
 #include "ndrl/experiments/cartpole_policy_in_model.hpp"
 #include "ndrl/experiments/cartpole_transition.hpp"
 #include "ndrl/experiments/fit_model.hpp"
 
 namespace ndrl::experiments {
 
-std::vector<std::string> experiment_names() { return {"cartpole-transition", "cartpole-policy-in-model", "fit-model"}; }
+std::vector<std::string> experiment_names() { return {"cartpole-transition", "cartpole-policy-in-model", "cartpole-adaptation", "fit-model"}; }
 
 PreparedRun prepare_experiment(const Config& config, const std::string& out) {
   const YAML::Node& root = config.root();
@@ -32,6 +33,11 @@ PreparedRun prepare_experiment(const Config& config, const std::string& out) {
     const auto c = resolve_cartpole_policy_in_model_config(root);
     const auto dir = run_dir(c.fit.seed);
     return {name, dir, [c, dir] { run_cartpole_policy_in_model(c, dir); }};
+  }
+  if (name == "cartpole-adaptation") {
+    const auto c = resolve_cartpole_adaptation_config(root);
+    const auto dir = run_dir(c.fit.seed);
+    return {name, dir, [c, dir] { run_cartpole_adaptation(c, dir); }};
   }
   if (name == "fit-model") {
     YAML::Node rest = YAML::Clone(root);
