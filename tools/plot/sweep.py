@@ -1,9 +1,11 @@
 """Figures of a sweep directory, from the summary.csv and curves.csv that `ndrl plot SWEEP_DIR`
 has just written (the numbers are computed in C++; this script only draws them).
 
-curve_<metric>: mean +- std across seeds against x, one line per group (the cells that differ
-only in their seed), shaded as in the paper. Metrics a/b/c are drawn one figure per a, one panel
-per c, one line per (b, group); a group with an env=... setting gets a panel of its own env.
+curve_<a>: mean +- std across seeds against x, shaded as in the paper, for the curve metrics
+a/b/c (one panel per c, one line per b and group: W1 per state dim, a line per model), a/b (one
+panel per group, one line per b: returns per setting, a line per policy) and a (one panel per
+env=... setting of the group, one line per rest of the group: learning curves, a line per
+method). A group is the cells that differ only in their seed.
 iqm: the interquartile mean with its bootstrap interval for every scalar metric that is not a
 point of a curve (e.g. each policy's return), one row per (group, metric).
 """
@@ -39,10 +41,15 @@ def draw_curves(rows, out_dir):
     figures = OrderedDict()
     for r in rows:
         parts = r["metric"].split("/")
-        figure = parts[0]
-        panel = parts[-1] if len(parts) > 2 else (env_of(r["group"]) or "")
-        line = "/".join(parts[1:-1] if len(parts) > 2 else parts[1:])
-        line = f"{line} {r['group']}".strip() if r["group"] != "all" else (line or "all")
+        figure, group = parts[0], r["group"] if r["group"] != "all" else ""
+        if len(parts) > 2:  # w1/<model>/<dim>: a panel per dim, a line per model (and group)
+            panel, line = parts[-1], " ".join(["/".join(parts[1:-1]), group]).strip()
+        elif len(parts) == 2:  # return/<policy>: a panel per group (e.g. setting), a line per policy
+            panel, line = group, parts[1]
+        else:  # return (a learning curve): a panel per env, a line per group (e.g. method)
+            env = env_of(group)
+            panel = env or ""
+            line = " ".join(s for s in group.split(" ") if not s.startswith("env=")) or "all"
         figures.setdefault(figure, OrderedDict()).setdefault(panel, OrderedDict()).setdefault(line, []).append(
             (float(r["x"]), float(r["mean"]), float(r["std"])))
     for figure, panels in figures.items():
@@ -54,7 +61,7 @@ def draw_curves(rows, out_dir):
                 ax.fill_between(x, mean - std, mean + std, alpha=0.2)
             ax.set_title(panel)
             ax.set_ylabel(figure)
-        axes[0][0].legend(fontsize=7)
+            ax.legend(fontsize=7)
         fig.suptitle(f"{figure}: mean +- std across seeds", fontsize=9)
         save(fig, out_dir, "curve_" + figure.replace("/", "_"))
 
