@@ -1,0 +1,95 @@
+#include "ndrl/agents/mpc_planner.hpp"
+
+#include <torch/torch.h>
+
+#include <cmath>
+
+#include "ndrl/agents/sac.hpp"
+#include "ndrl/core/config.hpp"
+#include "ndrl/core/error.hpp"
+
+namespace ndrl::agents {
+
+void MpcConfig::validate(const std::string& prefix) const {
+  require(population >= 1, join_field(prefix, "population"), population, "must be >= 1");
+  require(horizon >= 1, join_field(prefix, "horizon"), horizon, "must be >= 1");
+  require(gamma >= 0.0 && gamma <= 1.0, join_field(prefix, "gamma"), gamma, "must be in [0, 1]");
+  require_one_of(join_field(prefix, "reward"), reward, {"faithful", "corrected"});
+  require_one_of(join_field(prefix, "terminal_action"), terminal_action, {"code", "sample", "mean"});
+}
+
+namespace {
+// Checked before the task functions are built, so that a bad value is named as a planning field.
+const MpcConfig& validated(const MpcConfig& config) {
+  config.validate("planning");
+  return config;
+}
+
+envs::TaskOptions task_options(const MpcConfig& config) {
+  envs::TaskOptions options;
+  options.reward_feature = config.reward;
+  return options;
+}
+}  // namespace
+
+MpcPlanner::MpcPlanner(const MpcConfig& config, const envs::EnvSpec& spec)
+    : config_(validated(config)), task_(spec, task_options(config)) {
+  const std::int64_t K = config_.population, H = config_.horizon;
+  rewards_ = torch::empty({K, H});   // [K, H]
+  returns_ = torch::empty({K});      // [K]
+  discounts_ = torch::empty({H});    // [H]
+  for (std::int64_t h = 0; h < H; ++h) discounts_[h] = std::pow(config_.gamma, static_cast<double>(h));
+}
+
+bool MpcPlanner::samples_terminal_action(const dynamics::TransitionModel& model) const {
+  if (config_.terminal_action == "code") return model.kind() == "lode" || model.kind() == "lsde";
+  return config_.terminal_action == "sample";
+}
+
+PlanResult MpcPlanner::plan(dynamics::TransitionModel& model, const dynamics::ModelState& state, Sac& agent,
+                            const nn::Standardizer& stats, at::Generator& gen) {
+  const auto& spec = task_.spec();
+  const std::int64_t K = config_.population, H = config_.horizon, S = spec.obs_dim;
+  if (state.obs.dim() != 2 || state.obs.size(0) != 1 || state.obs.size(1) != S)
+    throw Error(ExitCode::failure, "MPC planner: the start observation must be [1, " + std::to_string(S) + "], got " +
+                                       std::to_string(state.obs.dim()) + " dims");
+  if (model.dims().obs_dim != S || model.dims().act_dim != spec.act_dim)
+    throw Error(ExitCode::failure, "MPC planner: the model's sizes do not match env " + spec.name);
+  const bool corrected = config_.reward == "corrected";
+  const bool sample_terminal = samples_terminal_action(model);
+
+  PlanResult result;
+  {
+    c10::InferenceMode inference;
+    // Every candidate starts from (o_t, z_t): broadcast views, no copies.
+    dynamics::ModelState s{state.obs.expand({K, S}),  // [K, S]
+                           state.latent.defined() ? state.latent.expand({K, state.latent.size(1)}) : at::Tensor()};
+    // The reward's observations: model coordinates (faithful) or raw units (corrected).
+    at::Tensor reward_obs = corrected ? stats.obs_from_model(s.obs) : s.obs;  // [K, S]
+    at::Tensor first_actions;                                                   // [K, A]
+    for (std::int64_t h = 0; h < H; ++h) {
+      const at::Tensor actions = agent.sample(s.obs, gen).action;  // [K, A], raw units
+      if (h == 0) first_actions = actions;
+      // No termination checks in imagination (spec §5): every candidate runs all H steps.
+      dynamics::ModelState next = model.step(s, stats.act_to_model(actions), gen);
+      at::Tensor next_reward_obs = corrected ? stats.obs_from_model(next.obs) : next.obs;
+      rewards_.select(1, h).copy_(task_.reward(reward_obs, actions, next_reward_obs));
+      s = std::move(next);
+      reward_obs = std::move(next_reward_obs);
+    }
+    const at::Tensor terminal_actions = sample_terminal ? agent.sample(s.obs, gen).action
+                                                        : agent.act(s.obs, ActMode::deterministic);  // [K, A]
+    const at::Tensor terminal_value = agent.q_min(s.obs, terminal_actions).view({K});                // [K]
+    // G[k] = sum_h gamma^h r[k, h] + gamma^H min(Q1, Q2)(S[k, H], a_H).
+    at::addmv_out(returns_, terminal_value, rewards_, discounts_, std::pow(config_.gamma, static_cast<double>(H)), 1.0);
+    const std::int64_t best = returns_.argmax().item<std::int64_t>();
+    result.action = first_actions.slice(0, best, best + 1);
+    result.best_value = returns_[best].item<double>();
+    result.mean_value = returns_.mean().item<double>();
+  }
+  // A normal tensor (not an inference tensor), which the caller may use anywhere.
+  result.action = result.action.clone();
+  return result;
+}
+
+}  // namespace ndrl::agents

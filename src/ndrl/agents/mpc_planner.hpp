@@ -1,0 +1,77 @@
+// The MPC planner of the paper's Algorithm 1 (mujoco-pipeline.md §5): K candidate rollouts of
+// H steps through a learned transition model, actions sampled from the SAC actor, the planning
+// reward summed with discount gamma and a terminal value min(Q1, Q2) of the online critic; the
+// executed action is the first action of the best candidate.
+#pragma once
+
+#include <ATen/core/Generator.h>
+#include <ATen/core/Tensor.h>
+
+#include <string>
+
+#include "ndrl/dynamics/transition_model.hpp"
+#include "ndrl/envs/env.hpp"
+#include "ndrl/envs/task_fns.hpp"
+#include "ndrl/nn/normalizer.hpp"
+
+namespace ndrl::agents {
+
+class Sac;
+
+struct MpcConfig {
+  int population = 1700;  // K (swimmer 1000)
+  int horizon = 10;       // H
+  double gamma = 0.99;
+  // faithful: the env's reward formula applied to the predicted NORMALISED observations, the
+  //   forward term read from feature 0 whatever it is (the code's quirk, spec §5 and §11 item 8);
+  // corrected: the predicted observations mapped back to raw units, the forward term from x or,
+  //   where x is hidden, the observed x-velocity (envs::TaskOptions reward_feature corrected).
+  std::string reward = "faithful";
+  // The action a_H the terminal value is taken at (spec §11 item 7):
+  //   code   - a sample from pi for latent models (lode, lsde), pi's mean for the others;
+  //   sample - always a sample (the paper); mean - always the mean.
+  std::string terminal_action = "code";
+
+  template <class V>
+  void fields(V& v) {
+    v("population", population);
+    v("horizon", horizon);
+    v("gamma", gamma);
+    v("reward", reward);
+    v("terminal_action", terminal_action);
+  }
+  void validate(const std::string& prefix) const;
+};
+
+struct PlanResult {
+  at::Tensor action;         // [1, A] the executed action A[k*, 0], raw units
+  double best_value = 0.0;   // G[k*]
+  double mean_value = 0.0;   // mean_k G[k]
+};
+
+class MpcPlanner {
+ public:
+  // `spec` gives the reward formula (family, dt, which features are observed) and the sizes.
+  MpcPlanner(const MpcConfig& config, const envs::EnvSpec& spec);
+
+  // `state`: the model state at the real step, batch 1 (obs [1, S] in model coordinates; for
+  // lode/lsde, latent [1, L] = the filtered z_t). `stats`: the model's standardizer (model <->
+  // raw units, for the corrected reward and the model's action coordinates). Every draw (actor
+  // samples, SDE noise) comes from `gen`, in the order: per step the actor's [K, A] normals, then
+  // the model's noise; then the terminal action's normals when it is sampled.
+  PlanResult plan(dynamics::TransitionModel& model, const dynamics::ModelState& state, Sac& agent,
+                  const nn::Standardizer& stats, at::Generator& gen);
+
+  const MpcConfig& config() const { return config_; }
+
+ private:
+  bool samples_terminal_action(const dynamics::TransitionModel& model) const;
+
+  MpcConfig config_;
+  envs::TaskFns task_;
+  at::Tensor rewards_;    // [K, H] r[k, h], refilled by every plan
+  at::Tensor discounts_;  // [H] gamma^h
+  at::Tensor returns_;    // [K] G[k]
+};
+
+}  // namespace ndrl::agents
