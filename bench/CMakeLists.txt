@@ -19,3 +19,8 @@ target_precompile_headers(bench_models REUSE_FROM ndrl_torch)
 add_executable(bench_sac sac_bench.cpp)
 target_link_libraries(bench_sac PRIVATE ndrl_torch benchmark::benchmark)
 target_precompile_headers(bench_sac REUSE_FROM ndrl_torch)
+
+add_executable(bench_planner planner_bench.cpp)
+target_link_libraries(bench_planner PRIVATE ndrl_torch benchmark::benchmark)
+target_precompile_headers(bench_planner REUSE_FROM ndrl_torch)
+add_dependencies(bench_planner ndrl_data)
