@@ -14,7 +14,6 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
-#include <ctime>
 #include <functional>
 #include <vector>
 
@@ -22,6 +21,7 @@
 #include "ndrl/dynamics/gaussian_ensemble.hpp"
 #include "ndrl/nn/init.hpp"
 #include "ndrl/train/ensemble_fit.hpp"
+#include "roofline.hpp"
 
 namespace {
 
@@ -38,24 +38,16 @@ double macs_per_row() {
   return m;
 }
 
-// Process CPU time: Google Benchmark's rates divide by CPU time too, which on a shared machine
-// is steadier than wall time (one intra-op thread, so the two agree on an idle one).
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 // Rate (GFLOP/s) of `f`, which does `flops` floating-point operations, run for about `seconds`.
 double measure_rate(const std::function<void()>& f, double flops, double seconds = 1.0) {
   f();
-  const double start = cpu_seconds();
+  const double start = ndrl::bench::cpu_seconds();
   long reps = 0;
   double elapsed = 0.0;
   do {
     f();
     ++reps;
-    elapsed = cpu_seconds() - start;
+    elapsed = ndrl::bench::cpu_seconds() - start;
   } while (elapsed < seconds);
   return flops * static_cast<double>(reps) / elapsed / 1e9;
 }

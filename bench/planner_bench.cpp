@@ -10,7 +10,6 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
-#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
@@ -103,8 +102,8 @@ double roofline_s(const Products& products) {
   return s;
 }
 
-// Counters from the wall time of the timed loop (what the Time column shows), not rates, so that
-// they print as plain numbers.
+// Counters from the CPU time of the timed loop (the CPU column; the roofline is CPU time too), as
+// plain numbers rather than rates.
 void set_counters(benchmark::State& state, const Products& products, double elapsed_s) {
   const double per_call_s = elapsed_s / static_cast<double>(state.iterations());
   state.counters["ms_per_call"] = 1e3 * per_call_s;
@@ -112,9 +111,6 @@ void set_counters(benchmark::State& state, const Products& products, double elap
   state.counters["roofline_ratio"] = roofline_s(products) / per_call_s;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // A planner, an agent and a model (default initialisation) at one env's sizes.
 struct Setup {
@@ -156,10 +152,10 @@ void Plan(benchmark::State& state, const std::string& env, const std::string& ki
   configure_runtime(1);
   Setup s(env, kind);
   const auto stats = s.model->standardizer();
-  const auto start = std::chrono::steady_clock::now();
+  const double start = bench::cpu_seconds();
   for (auto _ : state)
     benchmark::DoNotOptimize(s.planner->plan(*s.model, s.start, *s.agent, stats, s.gen).best_value);
-  const double elapsed_s = seconds_since(start);
+  const double elapsed_s = bench::cpu_seconds() - start;
   const std::int64_t S = s.spec.obs_dim, A = s.spec.act_dim;
   set_counters(state,
                joined({actor_products(S, A, kHorizon + 1), scaled(model_products(kind, S, A), kHorizon),
@@ -177,7 +173,7 @@ void Part(benchmark::State& state, const std::string& env, const std::string& ki
   const auto actions = s.agent->act(obs, agents::ActMode::stochastic, s.gen);  // [K, A]
   const auto start = s.model->init(obs, s.gen);
   Products products;
-  const auto start_time = std::chrono::steady_clock::now();
+  const double start_time = bench::cpu_seconds();
   if (part == "actor") {
     for (auto _ : state)
       for (std::int64_t h = 0; h <= kHorizon; ++h) benchmark::DoNotOptimize(s.agent->sample(obs, s.gen).action);
@@ -193,7 +189,7 @@ void Part(benchmark::State& state, const std::string& env, const std::string& ki
     for (auto _ : state) benchmark::DoNotOptimize(s.agent->q_min(obs, actions));
     products = critic_products(S, A);
   }
-  set_counters(state, products, seconds_since(start_time));
+  set_counters(state, products, bench::cpu_seconds() - start_time);
 }
 
 void register_all() {

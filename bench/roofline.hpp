@@ -4,24 +4,34 @@
 
 #include <torch/torch.h>
 
-#include <chrono>
+#include <ctime>
+
 #include <vector>
 
 namespace ndrl::bench {
 
-// Seconds per [m, k] x [k, n] float32 product, timed over ~`budget_s`.
+// CPU seconds of this process. On a shared machine wall time also counts the time other
+// processes hold the core; Google Benchmark's rate counters divide by CPU time too, so a roofline
+// in CPU time compares like with like (the benchmarks run one thread).
+inline double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// CPU seconds per [m, k] x [k, n] float32 product, timed over ~`budget_s`.
 inline double matmul_seconds(std::int64_t m, std::int64_t k, std::int64_t n, double budget_s = 0.05) {
   torch::NoGradGuard no_grad;
   const auto a = torch::randn({m, k}), b = torch::randn({k, n});
   auto c = torch::empty({m, n});
   torch::mm_out(c, a, b);
   long reps = 0;
-  const auto start = std::chrono::steady_clock::now();
+  const double start = cpu_seconds();
   double elapsed = 0;
   do {
     torch::mm_out(c, a, b);
     ++reps;
-    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    elapsed = cpu_seconds() - start;
   } while (elapsed < budget_s);
   return elapsed / static_cast<double>(reps);
 }
