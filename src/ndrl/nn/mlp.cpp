@@ -36,13 +36,23 @@ MlpSpec MlpSpec::uniform(int in, int out, int width, int n_hidden, Activation ac
   return s;
 }
 
+namespace {
+// tanh(x) = 2 sigmoid(2x) - 1, in place. LibTorch 1.13's vectorised tanh (Sleef, 1 ulp) is slow:
+// on a [1700, 128] activation it costs 524 us on AVX2, as much as the [1700, 128] x [128, 128]
+// product before it (618 us), and it was 30% of the latent models' planning step
+// (bench_planner, perf). This form takes 278 us (AVX2; 181 against 279 us with AVX-512), with an
+// absolute error below 2e-7. Used only where no gradient is recorded, so training keeps the
+// exact op and its backward.
+torch::Tensor tanh_by_sigmoid_(torch::Tensor& x) { return x.mul_(2.0).sigmoid_().mul_(2.0).sub_(1.0); }
+}  // namespace
+
 torch::Tensor activate(torch::Tensor x, Activation a) {
   const bool in_place = !(torch::GradMode::is_enabled() && x.requires_grad());
   switch (a) {
     case Activation::none: return x;
     case Activation::relu: return in_place ? x.relu_() : torch::relu(x);
     case Activation::leaky_relu: return in_place ? torch::leaky_relu_(x, 0.2) : torch::leaky_relu(x, 0.2);
-    case Activation::tanh: return in_place ? x.tanh_() : torch::tanh(x);
+    case Activation::tanh: return in_place ? tanh_by_sigmoid_(x) : torch::tanh(x);
     case Activation::silu: return in_place ? torch::silu_(x) : torch::silu(x);
   }
   return x;
