@@ -52,7 +52,7 @@ PlanResult MpcPlanner::plan(dynamics::TransitionModel& model, const dynamics::Mo
   const std::int64_t K = config_.population, H = config_.horizon, S = spec.obs_dim;
   if (state.obs.dim() != 2 || state.obs.size(0) != 1 || state.obs.size(1) != S)
     throw Error(ExitCode::failure, "MPC planner: the start observation must be [1, " + std::to_string(S) + "], got " +
-                                       std::to_string(state.obs.dim()) + " dims");
+                                       c10::str(state.obs.sizes()));
   if (model.dims().obs_dim != S || model.dims().act_dim != spec.act_dim)
     throw Error(ExitCode::failure, "MPC planner: the model's sizes do not match env " + spec.name);
   const bool corrected = config_.reward == "corrected";

@@ -58,7 +58,8 @@ class MpcPlanner {
   // lode/lsde, latent [1, L] = the filtered z_t). `stats`: the model's standardizer (model <->
   // raw units, for the corrected reward and the model's action coordinates). Every draw (actor
   // samples, SDE noise) comes from `gen`, in the order: per step the actor's [K, A] normals, then
-  // the model's noise; then the terminal action's normals when it is sampled.
+  // the model's noise; then the terminal action's normals when it is sampled. Runs under
+  // c10::InferenceMode; the returned action is an ordinary tensor.
   PlanResult plan(dynamics::TransitionModel& model, const dynamics::ModelState& state, Sac& agent,
                   const nn::Standardizer& stats, at::Generator& gen);
 
