@@ -10,8 +10,9 @@ failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 tiny=(epochs=2 epoch_length=60 max_episode_steps=40 warmup_train_steps=120 warmup_val_steps=60 eval_episodes=3
       planning.population=24 planning.horizon=3 ode_fit.max_epochs=2 wgan.iterations=4 wgan.later_iterations=2
-      sac.batch=16 env.fluid_density=1)
-for m in sac ode sde lode lsde; do
+      sac.batch=16 env.fluid_density=1 mbpo.exploration_steps=100 mbpo.retrain_every=20 mbpo.rollout_batch=200
+      mbpo.min_pool=50 mbpo.updates_per_step=2 ens_fit.max_epochs=2)
+for m in sac ode sde lode lsde mbpo; do
   if ! "$ndrl" run "$root/configs/mujoco/hopper/$m.yaml" --out "$tmp/$m" "${tiny[@]}" >"$tmp/$m.log" 2>&1; then
     fail "$m:"; tail -5 "$tmp/$m.log"; continue
   fi
@@ -36,12 +37,12 @@ long=("${tiny[@]}" epochs=4)
 pid=$!
 for _ in $(seq 1 600); do
   grep -q "epochs_done: 2" "$tmp/killed/checkpoints/manifest.yaml" 2>/dev/null && break
-  sleep 0.1
+  sleep 0.02
 done
 kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
-grep -q "phase: done" "$tmp/killed/checkpoints/manifest.yaml" && echo "note: the run finished before it was killed"
+grep -q "phase: done" "$tmp/killed/checkpoints/manifest.yaml" && fail "the run finished before it was killed"
 "$ndrl" run "$root/configs/mujoco/hopper/sde.yaml" --out "$tmp/killed" "${long[@]}" >"$tmp/resumed.log" 2>&1 || fail "resume"
-grep -q "resuming after epoch" "$tmp/killed/log.txt" || fail "the rerun did not resume from a checkpoint"
+grep -Eq "resuming after epoch [23] " "$tmp/killed/log.txt" || fail "the rerun did not resume from a mid-run checkpoint"
 cmp -s "$tmp/whole/eval.csv" "$tmp/killed/eval.csv" || { fail "resumed eval.csv differs from the uninterrupted run"; diff "$tmp/whole/eval.csv" "$tmp/killed/eval.csv" | head; }
 [ "$(grep -c ',eval,mean_return,' "$tmp/killed/metrics.csv")" -eq 4 ] || fail "resumed metrics.csv does not hold 4 evaluations"
 

@@ -24,7 +24,7 @@ TEST(MujocoPlanningConfig, EveryShippedConfigValidates) {
       EXPECT_EQ(c.method, file.path().stem().string()) << file.path();
       const bool swimmer = c.fit.env.rfind("swimmer", 0) == 0;
       EXPECT_EQ(c.planning.population, swimmer ? 1000 : 1700) << file.path();
-      EXPECT_DOUBLE_EQ(c.sac.alpha, swimmer ? 0.2 : 0.25) << file.path();
+      EXPECT_DOUBLE_EQ(c.sac.alpha, swimmer || c.method == "mbpo" ? 0.2 : 0.25) << file.path();
       EXPECT_EQ(c.planning.horizon, 10);
       EXPECT_EQ(c.epochs, 100);
       EXPECT_EQ(c.epoch_length, 5000);
@@ -32,7 +32,7 @@ TEST(MujocoPlanningConfig, EveryShippedConfigValidates) {
       EXPECT_EQ(c.fit.data.window, 10);
       ++n;
     }
-  EXPECT_EQ(n, 9 * 5);
+  EXPECT_EQ(n, 9 * 6);
 }
 
 TEST(MujocoPlanningConfig, EnvMapTakesOptionsAndBadValuesNameTheField) {

@@ -57,6 +57,44 @@ ReplayBatch ReplayBuffer::sample(std::int64_t batch, Rng& rng) const {
   return rows(picked);
 }
 
+void ReplayBuffer::push_batch(const at::Tensor& obs, const at::Tensor& action, const at::Tensor& reward,
+                              const at::Tensor& next_obs, const at::Tensor& terminated) {
+  const std::int64_t n = obs.size(0);
+  const auto r = reward.reshape({n, 1}).to(torch::kFloat);
+  const auto m = 1.0 - terminated.reshape({n, 1}).to(torch::kFloat);
+  for (std::int64_t begin = 0; begin < n;) {  // in runs that do not wrap around the ring
+    const std::int64_t count = std::min(n - begin, capacity_ - next_);
+    const auto src = [&](const at::Tensor& t) { return t.slice(0, begin, begin + count); };
+    obs_.slice(0, next_, next_ + count).copy_(src(obs));
+    action_.slice(0, next_, next_ + count).copy_(src(action));
+    reward_.slice(0, next_, next_ + count).copy_(src(r));
+    next_obs_.slice(0, next_, next_ + count).copy_(src(next_obs));
+    mask_.slice(0, next_, next_ + count).copy_(src(m));
+    next_ = (next_ + count) % capacity_;
+    size_ = std::min(size_ + count, capacity_);
+    begin += count;
+  }
+}
+
+ReplayBatch ReplayBuffer::sample_with_replacement(std::int64_t batch, Rng& rng) const {
+  if (batch < 1 || size_ < 1)
+    throw Error(ExitCode::failure, "replay buffer: cannot draw " + std::to_string(batch) + " rows from " + std::to_string(size_));
+  std::vector<std::int64_t> picked(static_cast<std::size_t>(batch));
+  for (auto& p : picked) p = static_cast<std::int64_t>(rng.below(static_cast<std::uint64_t>(size_)));
+  return rows(picked);
+}
+
+ReplayBuffer ReplayBuffer::resized(std::int64_t capacity) const {
+  ReplayBuffer out(capacity, obs_dim_, act_dim_);
+  const std::int64_t keep = std::min(size_, capacity);
+  // Chronological order: the oldest filled row is at next_ once the ring has wrapped.
+  const std::int64_t oldest = size_ < capacity_ ? 0 : next_;
+  const auto order = torch::remainder(torch::arange(oldest + size_ - keep, oldest + size_, torch::kLong), capacity_);
+  const auto pick = [&](const at::Tensor& t) { return t.index_select(0, order); };
+  out.push_batch(pick(obs_), pick(action_), pick(reward_), pick(next_obs_), 1.0 - pick(mask_));
+  return out;
+}
+
 ReplayBatch ReplayBuffer::rows(const std::vector<std::int64_t>& positions) const {
   for (auto p : positions)
     if (p < 0 || p >= size_)

@@ -41,6 +41,15 @@ class ReplayBuffer {
   void push(const std::vector<float>& obs, const std::vector<float>& action, double reward,
             const std::vector<float>& next_obs, bool terminated);
 
+  // Stores N transitions at once: obs [N, S], action [N, A], reward [N] or [N, 1], next_obs
+  // [N, S], terminated [N] (bool or 0/1), in row order (MBPO's model rollouts).
+  void push_batch(const at::Tensor& obs, const at::Tensor& action, const at::Tensor& reward, const at::Tensor& next_obs,
+                  const at::Tensor& terminated);
+  // `batch` rows drawn uniformly with replacement (rng.below per row).
+  ReplayBatch sample_with_replacement(std::int64_t batch, Rng& rng) const;
+  // A buffer of another capacity holding the newest min(size, capacity) rows, oldest first.
+  ReplayBuffer resized(std::int64_t capacity) const;
+
   // `batch` distinct rows, each batch drawn uniformly among all ordered selections without
   // replacement (batch draws of rng.below, redrawn on a repeat). Needs 1 <= batch <= size().
   ReplayBatch sample(std::int64_t batch, Rng& rng) const;

@@ -132,6 +132,8 @@ class FittedModels {
   void train_round(const train::WindowSet& train_raw, const train::WindowSet& val_raw, const train::WindowSet& gan_raw,
                    const nn::Standardizer& stats, int epoch, MetricsLog& metrics, at::Generator& gen);
   nn::Checkpoint& checkpoint() { return checkpoint_; }
+  // The ensemble's trainer (model ens), whose Adam state persists across MBPO's refits.
+  train::EnsembleTrainer& ensemble_trainer() { return *ens_trainer_; }
   std::int64_t model_epochs() const { return model_epochs_; }
   std::int64_t gan_iterations() const { return gan_iterations_; }
   // For a resumed run: the counters its checkpoint recorded.

@@ -24,7 +24,7 @@
 namespace ndrl::experiments {
 
 void MujocoPlanningConfig::validate() const {
-  require_one_of("method", method, {"sac", "ode", "sde", "lode", "lsde"});
+  require_one_of("method", method, {"sac", "ode", "sde", "lode", "lsde", "mbpo"});
   fit.validate();
   const auto env = envs::make_env(fit.env, fit.env_options, 0);
   require(env->spec().family != "cartpole", "env", fit.env, "must be a MuJoCo env (swimmer, hopper or walker2d settings)");
@@ -37,6 +37,7 @@ void MujocoPlanningConfig::validate() const {
   require(eval_episodes >= 1, "eval_episodes", eval_episodes, "must be >= 1");
   planning.validate("planning");
   sac.validate("sac");
+  mbpo.validate("mbpo");
 }
 
 MujocoPlanningConfig resolve_mujoco_planning_config(const YAML::Node& yaml_in) {
@@ -59,8 +60,9 @@ MujocoPlanningConfig resolve_mujoco_planning_config(const YAML::Node& yaml_in) {
     c.sac = agents::SacConfig::mujoco(family);
     c.planning.population = family == "swimmer" ? 1000 : 1700;
   }
+  if (yaml["method"] && yaml["method"].IsScalar() && yaml["method"].Scalar() == "mbpo") c.sac.alpha = 0.2;
   ConfigReader::read(yaml, "", c);
-  c.fit.model = c.method == "sac" ? "ode" : c.method;  // sac builds no model
+  c.fit.model = c.method == "sac" ? "ode" : c.method == "mbpo" ? "ens" : c.method;  // sac builds no model
   c.validate();
   return c;
 }
@@ -105,12 +107,11 @@ class PlanningRun {
         stats_(spec_.obs_dim),
         train_buf_(c.model_buffer_capacity, c.fit.data.window, spec_.obs_dim, spec_.act_dim),
         val_buf_(c.model_buffer_capacity, c.fit.data.window, spec_.obs_dim, spec_.act_dim),
-        replay_(c.sac.buffer_capacity, spec_.obs_dim, spec_.act_dim),
-        agent_(agents::SacDims::from_env(spec_), c.sac, stream(seed_, "sac.init")) {
-    if (c.model_based()) {
-      models_ = std::make_unique<FittedModels>(c.fit, spec_);
-      planner_ = std::make_unique<agents::MpcPlanner>(c.planning, spec_);
-    }
+        replay_(c.method == "mbpo" ? c.mbpo.env_pool_capacity : c.sac.buffer_capacity, spec_.obs_dim, spec_.act_dim),
+        agent_(agents::SacDims::from_env(spec_), c.sac, stream(seed_, "sac.init")),
+        task_(spec_, envs::TaskOptions{}) {
+    if (c.method != "sac") models_ = std::make_unique<FittedModels>(c.fit, spec_);
+    if (c.planning_model()) planner_ = std::make_unique<agents::MpcPlanner>(c.planning, spec_);
   }
 
   // Algorithm 1: warm-up, then per epoch the model round and an epoch of MPC-driven (or
@@ -118,19 +119,19 @@ class PlanningRun {
   void run() {
     auto log = logger();
     if (!load()) {
-      warm_up();
+      if (mbpo()) explore(); else warm_up();
       save();
     }
     for (int i = progress_.epochs_done; i < c_.epochs; ++i) {
       const auto start = std::chrono::steady_clock::now();
       auto gen = nn::make_generator(stream(seed_, "epoch." + std::to_string(i) + ".torch"));
       Rng rng = Rng::derive(seed_, "epoch." + std::to_string(i));
-      if (models_)
+      if (planner_)
         models_->train_round(train_buf_.all(), val_buf_.all(), {}, stats_.snapshot(spec_.act_dim), i, metrics_, gen);
       const auto model_s = seconds_since(start);
-      run_epoch(i, gen, rng);
+      if (mbpo()) run_mbpo_epoch(i, gen, rng); else run_epoch(i, gen, rng);
       const double mean_return = evaluate(i);
-      if (models_) write_predictions(gen);
+      if (planner_) write_predictions(gen);
       const double epoch_s = seconds_since(start);
       metrics_.add(progress_.env_steps, "time", "epoch_seconds", epoch_s);
       metrics_.add(progress_.env_steps, "time", "model_seconds", model_s);
@@ -152,7 +153,7 @@ class PlanningRun {
   void warm_up() {
     Rng rng = Rng::derive(seed_, "warmup");
     env_->reset(stream(seed_, "warmup.env"));
-    const bool to_replay = !c_.model_based();
+    const bool to_replay = c_.method == "sac";
     const train::StepCallback push = [&](const envs::Obs& o, const envs::Action& a, const envs::StepResult& r) {
       if (to_replay) replay_.push(o, a, r.reward, r.obs, r.terminated);
     };
@@ -165,7 +166,7 @@ class PlanningRun {
 
   void run_epoch(int epoch, at::Generator& gen, Rng& rng) {
     const bool latent = c_.method == "lode" || c_.method == "lsde";
-    dynamics::TransitionModel* model = models_ ? models_->top.get() : nullptr;
+    dynamics::TransitionModel* model = planner_ ? models_->top.get() : nullptr;
     int steps = 0;
     bool first = true;
     while (steps < c_.epoch_length) {
@@ -219,7 +220,7 @@ class PlanningRun {
       progress_.env_steps += length;
       progress_.sac_updates += updates;
       ++progress_.episodes;
-      if (models_) train::store_episode(ep, c_.fit.data.window, c_.val_ratio, /*tail_to_train=*/true, train_buf_, val_buf_, rng);
+      if (planner_) train::store_episode(ep, c_.fit.data.window, c_.val_ratio, /*tail_to_train=*/true, train_buf_, val_buf_, rng);
       const auto at = progress_.env_steps;
       metrics_.add(at, "train", "episode_return", episode_return);
       metrics_.add(at, "train", "episode_length", length);
@@ -232,10 +233,82 @@ class PlanningRun {
     }
   }
 
+  bool mbpo() const { return c_.method == "mbpo"; }
+
+  // MBPO's env pool starts with the untrained actor's stochastic samples (spec §9.4), on raw
+  // observations, episodes reset when done.
+  void explore() {
+    auto gen = nn::make_generator(stream(seed_, "explore.torch"));
+    envs::Obs o = env_->reset(stream(seed_, "explore.env"));
+    for (int t = 0; t < c_.mbpo.exploration_steps; ++t) {
+      const auto a = to_action(agent_.act(as_row(o), agents::ActMode::stochastic, gen));
+      const auto r = env_->step(a);
+      push_env_pool(o, a, r);
+      o = r.terminated || r.truncated ? env_->reset() : r.obs;
+    }
+    logger()->info("exploration: {} transitions in the env pool", replay_.size());
+  }
+
+  void push_env_pool(const envs::Obs& o, const envs::Action& a, const envs::StepResult& r) {
+    replay_.push(o, a, r.reward, r.obs, r.terminated || (c_.mbpo.truncation_is_terminal && r.truncated));
+  }
+
+  // One MBPO epoch (spec §9.2, §9.4): every retrain_every steps a refit of the ensemble on the
+  // env pool and a rollout into the model pool; each real step a stochastic actor action and up
+  // to updates_per_step SAC updates on mixed batches, throttled.
+  void run_mbpo_epoch(int epoch, at::Generator& gen, Rng& rng) {
+    const int horizon = agents::rollout_horizon(c_.mbpo, epoch);
+    const auto capacity = agents::model_pool_capacity(c_.mbpo, horizon, c_.epoch_length);
+    if (!model_pool_) model_pool_ = std::make_unique<agents::ReplayBuffer>(capacity, spec_.obs_dim, spec_.act_dim);
+    if (model_pool_->capacity() != capacity) model_pool_ = std::make_unique<agents::ReplayBuffer>(model_pool_->resized(capacity));
+    envs::Obs o = env_->reset(stream(seed_, "epoch." + std::to_string(epoch) + ".env"));
+    std::int64_t epoch_updates = 0;
+    double episode_return = 0.0;
+    int episode_length = 0;
+    for (int step = 0; step < c_.epoch_length; ++step) {
+      if (step > 0 && step % c_.mbpo.retrain_every == 0) {
+        const auto pool = replay_.state();
+        const auto fit = models_->ensemble_trainer().fit(
+            dynamics::make_ensemble_data(pool.obs, pool.action, pool.reward, pool.next_obs), gen);
+        const auto rollout = agents::rollout_ensemble(*models_->ens, agent_, replay_, *model_pool_, task_, horizon,
+                                                      c_.mbpo.rollout_batch, gen, rng);
+        metrics_.add(progress_.env_steps, "mbpo", "ensemble_epochs", fit.epochs);
+        metrics_.add(progress_.env_steps, "mbpo", "ensemble_holdout_mse",
+                     fit.holdout_mse.empty() ? 0.0 : *std::min_element(fit.holdout_mse.begin(), fit.holdout_mse.end()));
+        metrics_.add(progress_.env_steps, "mbpo", "rollout_transitions", static_cast<double>(rollout.transitions));
+      }
+      const auto a = to_action(agent_.act(as_row(o), agents::ActMode::stochastic, gen));
+      const auto r = env_->step(a);
+      push_env_pool(o, a, r);
+      ++progress_.env_steps;
+      episode_return += r.reward;
+      ++episode_length;
+      if (replay_.size() > c_.mbpo.min_pool)
+        for (int u = 0; u < c_.mbpo.updates_per_step; ++u) {
+          if (epoch_updates > c_.mbpo.update_throttle * progress_.env_steps) break;
+          agent_.update(agents::mixed_batch(replay_, *model_pool_, c_.sac.batch, c_.mbpo.real_ratio, rng), gen);
+          ++epoch_updates;
+          ++progress_.sac_updates;
+        }
+      if (r.terminated || r.truncated) {
+        metrics_.add(progress_.env_steps, "train", "episode_return", episode_return);
+        metrics_.add(progress_.env_steps, "train", "episode_length", episode_length);
+        ++progress_.episodes;
+        episode_return = 0.0;
+        episode_length = 0;
+        o = env_->reset();
+      } else {
+        o = r.obs;
+      }
+    }
+    metrics_.add(progress_.env_steps, "train", "sac_updates", static_cast<double>(progress_.sac_updates));
+    metrics_.add(progress_.env_steps, "mbpo", "rollout_horizon", horizon);
+  }
+
   // mujoco-pipeline.md §8: the actor's mean action on observations normalised with the current
-  // statistics (not updated), no planning; episodes run together, each in its own env.
+  // statistics (not updated; MBPO: raw), no planning; episodes run together, each in its own env.
   double evaluate(int epoch) {
-    const auto st = stats_.snapshot(spec_.act_dim);
+    const auto st = mbpo() ? nn::Standardizer::identity(spec_.obs_dim, spec_.act_dim) : stats_.snapshot(spec_.act_dim);
     const std::uint64_t base = stream(seed_, "eval." + std::to_string(epoch));
     const auto e = agents::evaluate_batched(
         [&](const at::Tensor& obs) { return agent_.act(st.obs_to_model(obs), agents::ActMode::deterministic); },
@@ -306,6 +379,11 @@ class PlanningRun {
     auto train = train_buf_.state(), val = val_buf_.state();
     register_windows(state, "model_train", train);
     register_windows(state, "model_val", val);
+    agents::ReplayBuffer::State pool;
+    if (model_pool_) {
+      pool = model_pool_->state();
+      pool.add_to(state, "model_pool");
+    }
     auto stats_mean = torch::tensor(stats_.raw_mean(), torch::kDouble), stats_m2 = torch::tensor(stats_.raw_m2(), torch::kDouble);
     auto counters = torch::tensor({static_cast<std::int64_t>(e), progress_.env_steps, progress_.sac_updates, progress_.episodes,
                                    stats_.count(), models_ ? models_->model_epochs() : 0,
@@ -318,7 +396,8 @@ class PlanningRun {
     state.save(checkpoint("state", e));
     write_file_atomic(dir_.checkpoints() / "manifest.yaml",
                       "epochs_done: " + std::to_string(e) + "\nstate: state-" + std::to_string(e) + ".pt\n" +
-                          (models_ ? "models: models-" + std::to_string(e) + ".pt\n" : std::string()) + "phase: " +
+                          (models_ ? "models: models-" + std::to_string(e) + ".pt\n" : std::string()) +
+                          "model_pool: " + (model_pool_ ? "true" : "false") + "\nphase: " +
                           (e == c_.epochs ? "done" : "running") + "\n");
     for (int old = 0; old < e; ++old)
       for (const char* what : {"state", "models"}) std::filesystem::remove(checkpoint(what, old));
@@ -341,8 +420,15 @@ class PlanningRun {
     state.add("stats.mean", stats_mean);
     state.add("stats.m2", stats_m2);
     state.add("counters", counters);
+    agents::ReplayBuffer::State pool;
+    const bool has_pool = m["model_pool"] && m["model_pool"].as<bool>();
+    if (has_pool) pool.add_to(state, "model_pool");
     state.load(checkpoint("state", e));
     replay_.restore(replay);
+    if (has_pool) {
+      model_pool_ = std::make_unique<agents::ReplayBuffer>(pool.meta[0].item<std::int64_t>(), spec_.obs_dim, spec_.act_dim);
+      model_pool_->restore(pool);
+    }
     train_buf_.restore(train);
     val_buf_.restore(val);
     const auto k = counters.contiguous();
@@ -380,8 +466,10 @@ class PlanningRun {
   train::WindowBuffer train_buf_, val_buf_;
   agents::ReplayBuffer replay_;
   agents::Sac agent_;
+  envs::TaskFns task_;  // MBPO's termination on predicted observations
   std::unique_ptr<FittedModels> models_;
   std::unique_ptr<agents::MpcPlanner> planner_;
+  std::unique_ptr<agents::ReplayBuffer> model_pool_;  // MBPO's model rollouts
   Progress progress_;
   MetricsLog metrics_;
   std::vector<std::string> eval_rows_;

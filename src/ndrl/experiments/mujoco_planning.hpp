@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "ndrl/agents/mbpo.hpp"
 #include "ndrl/agents/mpc_planner.hpp"
 #include "ndrl/agents/sac.hpp"
 #include "ndrl/experiments/fit_model.hpp"
@@ -16,7 +17,7 @@ namespace ndrl::experiments {
 
 struct MujocoPlanningConfig {
   std::string experiment = "mujoco-planning";
-  // sac (model-free, the code's `mf`), ode, sde, lode, lsde (MPC over that model).
+  // sac (model-free, the code's `mf`), ode, sde, lode, lsde (MPC over that model), mbpo.
   std::string method = "lsde";
   FitModelConfig fit;  // env, env_options, seed and the model settings (mujoco protocol)
   std::string threads = "auto";  // LibTorch intra-op threads of this run ("auto": the --threads flag)
@@ -28,6 +29,7 @@ struct MujocoPlanningConfig {
   int eval_episodes = 25;
   agents::MpcConfig planning;
   agents::SacConfig sac;
+  agents::MbpoConfig mbpo;
 
   template <class V>
   void fields(V& v) {
@@ -57,13 +59,16 @@ struct MujocoPlanningConfig {
     v("wgan", fit.wgan);
     v("lode", fit.lode);
     v("lsde", fit.lsde);
+    v("mbpo", mbpo);
+    v("ens", fit.ens);
+    v("ens_fit", fit.ens_fit);
   }
   void validate() const;
-  bool model_based() const { return method != "sac"; }
+  bool planning_model() const { return method != "sac" && method != "mbpo"; }
 };
 
 // The env's and method's defaults (K = 1000 for swimmer, 1700 otherwise; SAC alpha 0.2 or
-// 0.25), then the YAML. `env` is an env name or a map {name: NAME, <env option>: value, ...}, so
+// 0.25, MBPO 0.2 everywhere as the code runs it), then the YAML. `env` is an env name or a map {name: NAME, <env option>: value, ...}, so
 // `env.fluid_density=1` is an override.
 MujocoPlanningConfig resolve_mujoco_planning_config(const YAML::Node& yaml);
 

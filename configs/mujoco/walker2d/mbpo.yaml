@@ -1,0 +1,8 @@
+# MBPO on walker2d-gauss-wind as the authors' code runs it (mujoco-pipeline.md §9): 7-member Gaussian
+# ensemble (5 elites) refit every 250 steps, 100,000 one-step rollouts per refit (horizon 1),
+# 20 SAC updates per step on 5% real data, alpha 0.2, 5,000 exploration steps.
+#   ndrl run configs/mujoco/walker2d/mbpo.yaml seed=0
+experiment: mujoco-planning
+method: mbpo
+env: {name: walker2d-gauss-wind}
+seed: 0
