@@ -11,6 +11,10 @@
 #include <torch/torch.h>
 
 #include "ndrl/agents/replay_buffer.hpp"
+#include "ndrl/agents/sac_cartpole_loop.hpp"
+#include "ndrl/dynamics/learned_env.hpp"
+#include "ndrl/dynamics/neural_ode.hpp"
+#include "ndrl/envs/registry.hpp"
 #include "ndrl/agents/sac.hpp"
 #include "ndrl/core/rng.hpp"
 #include "ndrl/core/torch_runtime.hpp"
@@ -164,7 +168,43 @@ void BM_CriticStepHopper_TwoMlps(benchmark::State& s) { TwinLayout(s, hopper(), 
 void BM_CriticForwardK1700Hopper_Stacked(benchmark::State& s) { TwinLayout(s, hopper(), true, false); }
 void BM_CriticForwardK1700Hopper_TwoMlps(benchmark::State& s) { TwinLayout(s, hopper(), false, false); }
 
+// The whole CartPole experiment loop (envs-and-cartpole.md §7.3): SAC acting, one update per
+// step, the env step, in the real stochastic CartPole and inside an N-ODE (4 x 100, untrained:
+// the cost does not depend on the weights), from a buffer already past the batch size.
+// Reported as training env steps per second.
+void SacCartPoleLoop(benchmark::State& state, bool learned) {
+  auto real = envs::make_env("stoch-cartpole", 1);
+  std::unique_ptr<envs::Env> env;
+  if (learned) {
+    dynamics::NeuralOdeConfig ode_config;
+    ode_config.n_hidden = 4;
+    auto ode = std::make_shared<dynamics::NeuralOde>(dynamics::ModelDims{4, 1, 0.02}, ode_config);
+    auto gen = nn::make_generator(2);
+    nn::init_default(*ode, gen);
+    env = std::make_unique<dynamics::LearnedEnv>(envs::make_env("stoch-cartpole", 3), ode, envs::TaskOptions{}, false, 4);
+  } else {
+    env = envs::make_env("stoch-cartpole", 3);
+  }
+  agents::Sac agent(agents::SacDims::from_env(real->spec()), agents::SacConfig::cartpole(), 5);
+  agents::SacCartPoleLoopConfig loop;
+  loop.n_episodes = 1000000;
+  loop.random_episodes = 0;
+  loop.monitor_every = 0;
+  loop.final_eval_episodes = 0;
+  loop.max_env_steps = 2000;
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    const auto r = agents::train_sac_cartpole(agent, *env, *real, loop);
+    steps += r.env_steps;
+  }
+  state.counters["env_steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+void BM_SacCartPoleLoopReal(benchmark::State& s) { SacCartPoleLoop(s, false); }
+void BM_SacCartPoleLoopInNeuralOde(benchmark::State& s) { SacCartPoleLoop(s, true); }
 }  // namespace
+
+BENCHMARK(BM_SacCartPoleLoopReal)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_SacCartPoleLoopInNeuralOde)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 BENCHMARK(BM_SacUpdateCartPole)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SacUpdateHopper)->Unit(benchmark::kMicrosecond);
