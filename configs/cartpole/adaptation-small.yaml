@@ -1,4 +1,5 @@
-# A small deterministic adaptation run to try the pipeline (about 10 minutes on 2 cores):
+# A small deterministic adaptation run to try the pipeline (45 minutes here, seed 0, with other jobs
+# sharing the 2 cores):
 # reduced source budgets, three target pole lengths, 200 evaluation episodes.
 #   ndrl run configs/cartpole/adaptation-small.yaml && ndrl plot runs/adaptation-small-0
 experiment: cartpole-adaptation

@@ -3,29 +3,12 @@
 #include <torch/torch.h>
 
 #include <algorithm>
-#include <cmath>
 #include <vector>
 
 #include "ndrl/core/config.hpp"
 #include "ndrl/envs/env.hpp"
 
 namespace ndrl::agents {
-
-void summarise(PolicyEvaluation& e) {
-  const auto n = static_cast<double>(e.returns.size());
-  e.mean_return = e.std_return = e.mean_length = 0.0;
-  if (e.returns.empty()) return;
-  double sum = 0.0, sum_len = 0.0;
-  for (std::size_t i = 0; i < e.returns.size(); ++i) {
-    sum += e.returns[i];
-    sum_len += e.lengths[i];
-  }
-  e.mean_return = sum / n;
-  e.mean_length = sum_len / n;
-  double sq = 0.0;
-  for (double r : e.returns) sq += (r - e.mean_return) * (r - e.mean_return);
-  e.std_return = std::sqrt(sq / n);
-}
 
 PolicyEvaluation evaluate_batched(const BatchPolicy& policy, const EpisodeEnvFactory& make_env, int episodes,
                                   int max_steps, int chunk) {

@@ -33,7 +33,4 @@ PolicyEvaluation evaluate_batched(const BatchPolicy& policy, const EpisodeEnvFac
 // The deterministic SAC policy tanh(mean) as a BatchPolicy.
 BatchPolicy deterministic_policy(Sac& agent);
 
-// Mean, population std (ddof 0) and mean length of finished episodes.
-void summarise(PolicyEvaluation& e);
-
 }  // namespace ndrl::agents

@@ -36,6 +36,22 @@ envs::Action to_action(const at::Tensor& row) {
 
 }  // namespace
 
+void summarise(PolicyEvaluation& e) {
+  const auto n = static_cast<double>(e.returns.size());
+  e.mean_return = e.std_return = e.mean_length = 0.0;
+  if (e.returns.empty()) return;
+  double sum = 0.0, sum_len = 0.0;
+  for (std::size_t i = 0; i < e.returns.size(); ++i) {
+    sum += e.returns[i];
+    sum_len += e.lengths[i];
+  }
+  e.mean_return = sum / n;
+  e.mean_length = sum_len / n;
+  double sq = 0.0;
+  for (double r : e.returns) sq += (r - e.mean_return) * (r - e.mean_return);
+  e.std_return = std::sqrt(sq / n);
+}
+
 PolicyEvaluation evaluate_policy(Sac& agent, envs::Env& env, int episodes, int max_steps) {
   PolicyEvaluation e;
   for (int i = 0; i < episodes; ++i) {
@@ -52,18 +68,7 @@ PolicyEvaluation evaluate_policy(Sac& agent, envs::Env& env, int episodes, int m
     e.returns.push_back(ret);
     e.lengths.push_back(len);
   }
-  if (episodes > 0) {
-    double sum = 0.0, sum_len = 0.0;
-    for (int i = 0; i < episodes; ++i) {
-      sum += e.returns[i];
-      sum_len += e.lengths[i];
-    }
-    e.mean_return = sum / episodes;
-    e.mean_length = sum_len / episodes;
-    double sq = 0.0;
-    for (double r : e.returns) sq += (r - e.mean_return) * (r - e.mean_return);
-    e.std_return = std::sqrt(sq / episodes);
-  }
+  summarise(e);
   return e;
 }
 

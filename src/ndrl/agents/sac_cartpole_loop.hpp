@@ -61,6 +61,9 @@ struct PolicyEvaluation {
   double mean_length = 0.0;
 };
 
+// Mean, population std (ddof 0) and mean length of the recorded episodes.
+void summarise(PolicyEvaluation& e);
+
 // `episodes` episodes with the deterministic action tanh(mean), each until termination or
 // truncation (or `max_steps` steps when > 0). The env continues its reset stream.
 PolicyEvaluation evaluate_policy(Sac& agent, envs::Env& env, int episodes, int max_steps = 0);

@@ -173,7 +173,9 @@ class Adaptation {
     auto m = augmented_ode(d, gen, params);
     const auto& source_sde = *sources_.models->sde;
     auto sde = std::make_shared<dynamics::NeuralSde>(m, source_sde.config());
-    nn::copy_state(*sde, source_sde);  // the source diffusion (the remap has no source counterpart)
+    // The source diffusion and drift field (the remap has no source counterpart); the copy also
+    // brings the source statistics into both modules, so the target ones are set again after it.
+    nn::copy_state(*sde, source_sde);
     sde->set_standardizer(d.stats);
     m->set_standardizer(d.stats);
     freeze(*sde);
