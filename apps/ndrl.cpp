@@ -299,7 +299,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"local", "slurm"}));
   sweep_cmd->add_option("--jobs", sweep.jobs,
                         "Local: cells at once (default: cores / resources.cpus, at least 1); each cell gets "
-                        "max(1, cores / jobs) LibTorch threads");
+                        "max(1, min(resources.cpus, cores / jobs)) LibTorch threads");
   sweep_cmd->add_flag("--dry-run", sweep.dry_run,
                       "Print the cells and do nothing (slurm: write the script without submitting it)");
   sweep_cmd->add_option("--out", sweep.out, "Sweep directory (default runs/sweeps/<name>)");

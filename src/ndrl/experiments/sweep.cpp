@@ -561,7 +561,9 @@ int run_sweep_cell(const Sweep& sweep, int index, int threads, const std::string
 int run_sweep_local(const Sweep& sweep, const LocalOptions& options) {
   const int cores = available_cores();
   const int jobs = options.jobs > 0 ? options.jobs : std::max(1, cores / sweep.spec.resources.cpus);
-  const int threads = std::max(1, cores / jobs);
+  // A cell gets the CPUs its sweep file asks for (as a Slurm task does), never more than its share
+  // of the machine: on 2 shared cores a hopper SAC epoch ran 19x slower with 2 threads than with 1.
+  const int threads = std::max(1, std::min(sweep.spec.resources.cpus, cores / jobs));
   std::vector<int> todo;
   int done = 0;
   for (const auto& cell : sweep.cells) {
