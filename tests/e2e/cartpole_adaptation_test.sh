@@ -48,7 +48,7 @@ cmp -s "$tmp/first.csv" "$tmp/run/adaptation.csv" || fail "the resumed run chang
 [ $? -eq 2 ] || fail "a different config in the same run directory was not refused with status 2"
 
 if "$ndrl" plot "$tmp/run" >"$tmp/plot" 2>&1; then
-  for f in adaptation.png adaptation.pdf data_efficiency.png; do
+  for f in adaptation.png adaptation.pdf data_efficiency.png claims.txt claims.csv; do
     [ -s "$tmp/run/figures/$f" ] || fail "figure $f missing"
   done
 else

@@ -25,6 +25,6 @@ awk -F, 'NR > 1 && !($3 >= 1 && $3 <= 500 && $3 == $4) {bad = 1} END {exit bad}'
 "$ndrl" run "$root/configs/cartpole/policy-in-model.yaml" --out "$tmp/run" "${args[@]}" >"$tmp/log2" 2>&1 || fail "rerun"
 [ "$(grep -c 'reusing the finished result' "$tmp/run/log.txt")" -eq 4 ] || fail "the rerun retrained a finished policy"
 "$ndrl" plot "$tmp/run" >"$tmp/plot" 2>&1 || { fail "plot:"; cat "$tmp/plot"; }
-[ -s "$tmp/run/figures/returns.png" ] || fail "figure returns.png missing"
+for f in returns.png claims.txt claims.csv; do [ -s "$tmp/run/figures/$f" ] || fail "figure $f missing"; done
 [ "$failures" -eq 0 ] && echo "cartpole-policy-in-model tests: all passed" || echo "cartpole-policy-in-model tests: $failures failed"
 exit $((failures > 0))

@@ -28,7 +28,7 @@ cp "$tmp/run/distribution_match.csv" "$tmp/first.csv"
 grep -q "reusing the trained models" "$tmp/run/log.txt" || fail "the rerun trained again"
 cmp -s "$tmp/first.csv" "$tmp/run/distribution_match.csv" || fail "the rerun changed the results"
 if "$ndrl" plot "$tmp/run" >"$tmp/plot" 2>&1; then
-  for f in hist_x_dot.png hist_x_dot.pdf paths_x_dot.png distance.png; do
+  for f in hist_x_dot.png hist_x_dot.pdf paths_x_dot.png distance.png claims.txt claims.csv; do
     [ -s "$tmp/run/figures/$f" ] || fail "figure $f missing"
   done
 else

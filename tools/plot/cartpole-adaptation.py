@@ -3,14 +3,16 @@
 adaptation: mean return against target pole length for each policy, the mean over the given
 runs (seeds) with the std over seeds shaded, one panel per setting; data_efficiency: the
 validation rollout MSE of the augmented model on 2k target transitions beside N-ODEs trained
-from scratch on the same 2k and on far more target data.
+from scratch on the same 2k and on far more target data. claims.txt / claims.csv: spec §12 items
+5-8 checked on the mean-over-seeds curves, on the pole lengths each claim names (deterministic
+1.8-3.2, stochastic 2.6-3.8).
 """
 from collections import defaultdict
 import os
 
 import numpy as np
 
-from common import parse_args, plt, read_csv, save
+from common import Claims, parse_args, plt, read_csv, save, spearman
 
 NAMES = {"source": "non-adapted source", "ode": "N-ODE adapted", "sde": "N-SDE drift adapted",
          "ens": "ensemble adapted", "scratch": "SAC from scratch (2k)"}
@@ -62,6 +64,75 @@ def main():
         ax.set_yscale("log")
         ax.set_title("data efficiency of the augmented target model")
         save(fig, args.out, "data_efficiency")
+    check_claims(args, curves, efficiency)
+
+
+RANGES = {"deterministic": (1.8, 3.2), "stochastic": (2.6, 3.8)}  # the lengths of Fig. 4a and 4b
+CLOSE = 25  # largest mean-return gap (of 500) we call "nearly identical"
+
+
+def check_claims(args, curves, efficiency):
+    claims = Claims("cartpole-adaptation", args.run_dirs)
+
+    def curve(setting, policy):  # {L: mean over seeds} on the claim's range
+        low, high = RANGES[setting]
+        by_length = curves.get((setting, policy), {})
+        return {L: float(np.mean(v)) for L, v in sorted(by_length.items()) if low - 1e-9 <= L <= high + 1e-9}
+
+    def beats(setting, a, b):
+        ca, cb = curve(setting, a), curve(setting, b)
+        common = [L for L in ca if L in cb]
+        if not common:
+            return
+        wins = [L for L in common if ca[L] > cb[L]]
+        margin = np.mean([ca[L] - cb[L] for L in common])
+        claims.check(f"{setting}: {NAMES[a]} beats {NAMES[b]} at every L in {RANGES[setting]}",
+                     len(wins) == len(common),
+                     f"at {len(wins)} of {len(common)} lengths, mean margin {margin:+.1f}")
+
+    def close(setting, a, b):
+        ca, cb = curve(setting, a), curve(setting, b)
+        common = [L for L in ca if L in cb]
+        if not common:
+            return
+        gaps = [abs(ca[L] - cb[L]) for L in common]
+        worst = common[int(np.argmax(gaps))]
+        claims.check(f"{setting}: {NAMES[a]} and {NAMES[b]} are nearly identical (|gap| <= {CLOSE} at every L)",
+                     max(gaps) <= CLOSE, f"mean |gap| {np.mean(gaps):.1f}, largest {max(gaps):.1f} at L = {worst:g}")
+
+    for setting in sorted({s for s, _ in curves}):
+        if setting not in RANGES:
+            continue
+        adapted = [p for p in ("ode", "sde", "ens") if (setting, p) in curves]
+        for p in adapted:
+            beats(setting, p, "source")
+            beats(setting, p, "scratch")
+        if setting == "stochastic":
+            beats(setting, "source", "scratch")
+        if "ode" in adapted and "sde" in adapted:
+            close(setting, "ode", "sde")
+        if "ode" in adapted and "ens" in adapted:
+            close(setting, "ode", "ens")
+        for p in adapted + ["source", "scratch"]:
+            c = curve(setting, p)
+            if len(c) >= 3:
+                rho = spearman(list(c), list(c.values()))
+                claims.check(f"{setting}: {NAMES[p]} declines with L (Spearman rank correlation < 0)", bool(rho < 0),
+                             f"rho {rho:+.2f}; " + ", ".join(f"{L:g}: {v:.0f}" for L, v in c.items()))
+    det, sto = curve("deterministic", "source"), curve("stochastic", "source")
+    common = [L for L in det if L in sto]
+    if common:
+        claims.check("the stochastic source policy is more robust to longer poles than the deterministic one",
+                     all(sto[L] > det[L] for L in common),
+                     ", ".join(f"L {L:g}: stoch {sto[L]:.0f} det {det[L]:.0f}" for L in common))
+    augmented = [k for k in efficiency if k[0] == "augmented"]
+    larger = [k for k in efficiency if k[0] == "scratch-large"]
+    if augmented and larger:
+        a, l = np.mean(efficiency[augmented[0]]), np.mean(efficiency[larger[0]])
+        claims.check(f"the augmented model on {augmented[0][1]:,} target transitions reaches a validation loss "
+                     f"similar to (within 1.5x of) an N-ODE from scratch on {larger[0][1]:,}",
+                     bool(a <= 1.5 * l), f"validation rollout MSE (raw units) augmented {a:.3g}, scratch-large {l:.3g}")
+    claims.write(args.out)
 
 
 if __name__ == "__main__":

@@ -3,14 +3,15 @@
 hist_<dim>: marginals of real, N-ODE and N-SDE paths at the evaluated time indices
 (standardised units, 25 bins, densities); paths_<dim>: 50 sample paths against the real ones;
 distance: W1 to the real marginal against the time fraction (mean over the given seeds, with the
-first run's bootstrap interval when there is one seed).
+first run's bootstrap interval when there is one seed). claims.txt / claims.csv: spec §12 items
+1 and 3 checked on the given seeds (thresholds stated beside each verdict).
 """
 from collections import defaultdict
 import os
 
 import numpy as np
 
-from common import parse_args, plt, read_csv, save
+from common import Claims, parse_args, plt, read_csv, save
 
 COLORS = {"real": "0.3", "ode": "tab:blue", "sde": "tab:orange", "ens": "tab:green"}
 
@@ -88,6 +89,44 @@ def main():
     np.atleast_1d(axes)[0].set_ylabel("W1 to the real marginal")
     np.atleast_1d(axes)[0].legend(fontsize=8)
     save(fig, args.out, "distance")
+    check_claims(args, per_seed, labels)
+
+
+# W1 in standardised units (the training windows' std is 1 in every dimension) below which a
+# model "follows the real marginal", and the largest ODE-SDE gap still "almost the same".
+FOLLOWS = 0.1
+SAME = 0.05
+
+
+def check_claims(args, per_seed, labels):
+    claims = Claims("cartpole-transition", args.run_dirs)
+
+    def w1(rs, model, label):  # [fractions], [W1] of one seed
+        rows = [r for r in rs if r["model"] == model and r["label"] == label]
+        return [float(r["time_fraction"]) for r in rows], np.array([float(r["w1"]) for r in rows])
+
+    if "x_dot" in labels and all(any(r["model"] == "sde" for r in rs) for rs in per_seed):
+        wins, text = 0, []
+        for run, rs in zip(args.run_dirs, per_seed):
+            frac, ode = w1(rs, "ode", "x_dot")
+            _, sde = w1(rs, "sde", "x_dot")
+            wins += bool(np.all(sde < ode))
+            text.append(f"{os.path.basename(os.path.normpath(run))}: ODE " + "/".join(f"{v:.3f}" for v in ode) +
+                        " SDE " + "/".join(f"{v:.3f}" for v in sde))
+        fractions = "/".join(f"{100 * f:.0f}" for f in frac)
+        claims.check("x_dot: the N-SDE's marginal is closer to the real one than the N-ODE's (lower W1) at every "
+                     f"time fraction ({fractions}%)", wins == len(per_seed),
+                     f"on {wins} of {len(per_seed)} seeds; W1 per fraction: " + "; ".join(text))
+    for label in [l for l in ("x", "theta", "theta_dot") if l in labels]:
+        ode = np.array([w1(rs, "ode", label)[1] for rs in per_seed]).mean(0)
+        sde = np.array([w1(rs, "sde", label)[1] for rs in per_seed]).mean(0)
+        follows = max(ode.max(), sde.max()) <= FOLLOWS
+        same = np.abs(ode - sde).max() <= SAME
+        claims.check(f"{label}: N-ODE and N-SDE match the real marginal (W1 <= {FOLLOWS}) and each other "
+                     f"(|W1 gap| <= {SAME}), mean over seeds", follows and same,
+                     "W1 ODE " + "/".join(f"{v:.3f}" for v in ode) + ", SDE " + "/".join(f"{v:.3f}" for v in sde) +
+                     f"; largest gap {np.abs(ode - sde).max():.3f}, SDE/ODE at the last fraction {sde[-1] / ode[-1]:.2f}")
+    claims.write(args.out)
 
 
 if __name__ == "__main__":

@@ -31,3 +31,67 @@ def save(fig, out_dir, name):
         os.replace(path + ".tmp", path)
     plt.close(fig)
     print(os.path.join(out_dir, name + ".png"))
+
+
+class Claims:
+    """The paper's claims checked on the given runs: a table of (claim, verdict, measurement)
+    written atomically to <out>/claims.csv and, readable, to <out>/claims.txt."""
+
+    def __init__(self, title, runs):
+        self.title = title
+        self.runs = runs
+        self.rows = []
+
+    def check(self, claim, holds, measured):
+        """holds: True, False, or None when the runs cannot decide it."""
+        verdict = {True: "holds", False: "does not hold", None: "undecided"}[holds]
+        self.rows.append((claim, verdict, measured))
+
+    def write(self, out_dir):
+        lines = [f"{self.title}: {len(self.runs)} run(s): " + " ".join(self.runs), ""]
+        for claim, verdict, measured in self.rows:
+            lines += [f"[{verdict}] {claim}", f"    {measured}"]
+        _write_atomic(os.path.join(out_dir, "claims.txt"), "\n".join(lines) + "\n")
+        path = os.path.join(out_dir, "claims.csv")
+        with open(path + ".tmp", "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["claim", "verdict", "measured"])
+            w.writerows(self.rows)
+        os.replace(path + ".tmp", path)
+        print(os.path.join(out_dir, "claims.txt"))
+
+
+def _write_atomic(path, text):
+    with open(path + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(path + ".tmp", path)
+
+
+def wasserstein1(x, y):
+    """1-Wasserstein distance between two 1-D samples (the area between their empirical CDFs)."""
+    import numpy as np
+
+    x, y = np.sort(np.asarray(x, float)), np.sort(np.asarray(y, float))
+    grid = np.sort(np.concatenate([x, y]))
+    cdf_x = np.searchsorted(x, grid[:-1], side="right") / len(x)
+    cdf_y = np.searchsorted(y, grid[:-1], side="right") / len(y)
+    return float(np.sum(np.abs(cdf_x - cdf_y) * np.diff(grid)))
+
+
+def spearman(x, y):
+    """Spearman rank correlation (average ranks for ties)."""
+    import numpy as np
+
+    def ranks(v):
+        v = np.asarray(v, float)
+        order = v.argsort()
+        r = np.empty(len(v))
+        r[order] = np.arange(len(v))
+        for value in np.unique(v):  # ties share their mean rank
+            r[v == value] = r[v == value].mean()
+        return r
+
+    rx, ry = ranks(x), ranks(y)
+    if rx.std() == 0 or ry.std() == 0:
+        return float("nan")
+    return float(np.corrcoef(rx, ry)[0, 1])
