@@ -26,7 +26,8 @@ void init_logging(const std::string& level) {
   if (parsed == spdlog::level::off && level != "off")
     throw BadInput("field 'log_level' = " + level + ": must be one of trace, debug, info, warn, error, off");
   existing->set_level(parsed);
-  existing->flush_on(spdlog::level::warn);
+  // Every info line reaches log.txt at once, so `tail -f` follows a long run (a few lines a second at most).
+  existing->flush_on(spdlog::level::info);
 }
 
 std::shared_ptr<spdlog::logger> logger() {
