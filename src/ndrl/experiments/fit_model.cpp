@@ -210,16 +210,24 @@ FittedModels::FittedModels(const FitModelConfig& config, const envs::EnvSpec& sp
 
 FittedModels::~FittedModels() = default;
 
-void FittedModels::fit(envs::Env& env, MetricsLog& metrics) {
+void FittedModels::fit(envs::Env& env, MetricsLog& metrics, const std::filesystem::path& resume_file) {
   const FitModelConfig& c = config_;
   auto log = logger();
   Rng data_rng = Rng::derive(c.seed, "fit.data");
   auto train_gen = nn::make_generator(Rng::derive(c.seed, "fit.train").next_u64());
+  std::unique_ptr<train::FitResume> resume;
+  if (!resume_file.empty()) {
+    resume = std::make_unique<train::FitResume>(resume_file, checkpoint_);
+    if (std::filesystem::exists(resume_file)) log->info("continuing the fit saved in {}", resume_file.string());
+  }
 
   if (ens) {  // MBPO-style: transitions from one continuous random-policy sampler
+    // The env is reseeded from the config: an experiment that fitted other models on the same
+    // env object first, or loaded them from a checkpoint, gets the same ensemble data either way.
+    env.reset(Rng::derive(c.seed, "fit.ens.env").next_u64());
     const auto t = train::collect_random_transitions(env, c.data.ensemble_transitions, data_rng);
     const auto data = dynamics::make_ensemble_data(t.obs, t.actions, t.rewards, t.next_obs);
-    const auto report = ens_trainer_->fit(data, train_gen, &metrics, "ensemble");
+    const auto report = ens_trainer_->fit(data, train_gen, &metrics, "ensemble", 0, resume.get());
     log->info("ensemble: {} transitions, {} epochs, {} updates, train loss {:.5g}", data.size(), report.epochs,
               report.updates, report.last_train_loss);
     return;
@@ -227,12 +235,12 @@ void FittedModels::fit(envs::Env& env, MetricsLog& metrics) {
 
   const Data data = c.protocol == "cartpole" ? collect_cartpole(env, c, data_rng) : collect_mujoco(env, c, data_rng);
   log->info("data: {} train, {} validation windows of {} states", data.train.size(), data.val.size(), c.data.window);
-  train_round(data.train, data.val, data.gan, data.standardizer, 0, metrics, train_gen);
+  train_round(data.train, data.val, data.gan, data.standardizer, 0, metrics, train_gen, resume.get());
 }
 
 void FittedModels::train_round(const train::WindowSet& train_raw, const train::WindowSet& val_raw,
                                const train::WindowSet& gan_raw, const nn::Standardizer& stats, int epoch,
-                               MetricsLog& metrics, at::Generator& gen) {
+                               MetricsLog& metrics, at::Generator& gen, train::FitResume* resume) {
   const FitModelConfig& c = config_;
   auto log = logger();
   require(!ens, "model", "ens", "trains through EnsembleTrainer, not in window rounds");
@@ -248,7 +256,7 @@ void FittedModels::train_round(const train::WindowSet& train_raw, const train::W
   torch::nn::Module& drift = ode ? static_cast<torch::nn::Module&>(*ode) : static_cast<torch::nn::Module&>(*lode);
   const train::LossFn loss = ode ? train::rollout_mse_loss(*ode) : train::elbo_loss(*lode, gen);
   const auto report = train::fit_windows(drift, *ode_opt_, loss, train_w, val_w, fit, patience, gen, &metrics,
-                                         ode ? "ode" : "lode", model_epochs_);
+                                         ode ? "ode" : "lode", model_epochs_, resume);
   model_epochs_ += report.epochs;
   log->info("{}: {} model epochs, {} updates, stop: {}, train {:.6g}, validation {:.6g}", ode ? "ode" : "lode",
             report.epochs, report.updates, report.stop_reason, report.last_train, report.last_val);
@@ -290,9 +298,11 @@ void fit_or_load(FittedModels& models, envs::Env& env, const std::filesystem::pa
     return;
   }
   if (must_exist) throw BadInput("trained models '" + checkpoint.string() + "' do not exist");
-  models.fit(env, metrics);
+  const auto partial = checkpoint.string() + ".partial";
+  models.fit(env, metrics, partial);
   metrics.write(metrics_file);
   models.checkpoint().save(checkpoint);
+  std::filesystem::remove(partial);
 }
 
 void run_fit_model(const FitModelConfig& c, const std::filesystem::path& out) {

@@ -122,7 +122,10 @@ class FittedModels {
  public:
   FittedModels(const FitModelConfig& config, const envs::EnvSpec& spec);
   ~FittedModels();
-  void fit(envs::Env& env, MetricsLog& metrics);
+  // With `resume_file` the long fits in it (the N-ODE / L-ODE epochs, the ensemble's epochs)
+  // save their state there every few minutes and a rerun continues from it (train::FitResume);
+  // the caller removes the file once the final checkpoint is written.
+  void fit(envs::Env& env, MetricsLog& metrics, const std::filesystem::path& resume_file = {});
   // One training round on raw windows under `stats` (mujoco-pipeline.md §3.6): the ODE round
   // (early stopping with patience max(15 - epoch, 3) when ode_fit.early_stopping), then for
   // SDE kinds the GAN round (wgan.iterations at epoch 0, wgan.later_iterations later) on
@@ -130,7 +133,8 @@ class FittedModels {
   // optimizers persist across rounds (continual training); metrics steps count model epochs
   // and GAN iterations over all rounds.
   void train_round(const train::WindowSet& train_raw, const train::WindowSet& val_raw, const train::WindowSet& gan_raw,
-                   const nn::Standardizer& stats, int epoch, MetricsLog& metrics, at::Generator& gen);
+                   const nn::Standardizer& stats, int epoch, MetricsLog& metrics, at::Generator& gen,
+                   train::FitResume* resume = nullptr);
   nn::Checkpoint& checkpoint() { return checkpoint_; }
   // The ensemble's trainer (model ens), whose Adam state persists across MBPO's refits.
   train::EnsembleTrainer& ensemble_trainer() { return *ens_trainer_; }

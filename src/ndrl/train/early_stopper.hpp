@@ -32,6 +32,12 @@ class EarlyStopper {
   bool improved() const { return improved_; }  // the last update set a new best
   double best() const { return best_; }
   int counter() const { return counter_; }
+  // A resumed fit puts back the state it saved.
+  void restore(double best, int counter, bool improved) {
+    best_ = best;
+    counter_ = counter;
+    improved_ = improved;
+  }
 
  private:
   int patience_;

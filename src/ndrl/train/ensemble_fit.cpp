@@ -64,7 +64,7 @@ EnsembleTrainer::EnsembleTrainer(dynamics::GaussianEnsemble& model, const Ensemb
 }
 
 EnsembleFitReport EnsembleTrainer::fit(const dynamics::EnsembleData& data, at::Generator& gen, MetricsLog* metrics,
-                                       const std::string& phase, std::int64_t step_offset) {
+                                       const std::string& phase, std::int64_t step_offset, FitResume* resume) {
   const std::int64_t n = data.size();
   const auto n_holdout = static_cast<std::int64_t>(static_cast<double>(n) * config_.holdout_ratio);
   if (n_holdout < 1 || n_holdout >= n)
@@ -72,12 +72,12 @@ EnsembleFitReport EnsembleTrainer::fit(const dynamics::EnsembleData& data, at::G
                                        std::to_string(config_.holdout_ratio) + " of them and train on the rest");
   const auto order = torch::randperm(n, gen, torch::TensorOptions().dtype(torch::kLong).device(data.inputs.device()));
   return fit_split(data.index(order.slice(0, n_holdout)), data.index(order.slice(0, 0, n_holdout)), gen, metrics, phase,
-                   step_offset);
+                   step_offset, resume);
 }
 
 EnsembleFitReport EnsembleTrainer::fit_split(const dynamics::EnsembleData& train, const dynamics::EnsembleData& holdout,
                                              at::Generator& gen, MetricsLog* metrics, const std::string& phase,
-                                             std::int64_t step_offset) {
+                                             std::int64_t step_offset, FitResume* resume) {
   const std::int64_t n = train.size();
   if (n < 1 || holdout.size() < 1)
     throw Error(ExitCode::failure, phase + ": the ensemble needs at least one training and one holdout transition");
@@ -104,8 +104,48 @@ EnsembleFitReport EnsembleTrainer::fit_split(const dynamics::EnsembleData& train
   if (config_.restore_best)
     for (const auto& p : params) best_weights.push_back(p.detach().clone());
 
+  // The loop's state for a resume: the report's counters and per-member vectors, the stopper.
+  auto state = [&](int next_epoch, bool complete) {
+    FitResume::LoopState s{phase, next_epoch, complete, {}, best_weights};
+    s.scalars = {static_cast<double>(report.epochs), static_cast<double>(report.updates), report.last_train_loss,
+                 static_cast<double>(stopper.stall()), report.stop_reason == "stall" ? 1.0 : 0.0,
+                 static_cast<double>(report.holdout_mse.size()), static_cast<double>(report.elites.size())};
+    for (double v : report.holdout_mse) s.scalars.push_back(v);
+    for (auto e : report.elites) s.scalars.push_back(static_cast<double>(e));
+    for (double v : stopper.best()) s.scalars.push_back(v);
+    for (bool b : stopper.improved()) s.scalars.push_back(b ? 1.0 : 0.0);
+    return s;
+  };
+  int first_epoch = 0;
+  bool finished = false;
+  if (resume) {
+    if (const auto s = resume->restore(phase, gen, metrics)) {
+      const auto& v = s->scalars;
+      const auto n_mse = v.size() >= 7 ? static_cast<std::size_t>(v[5]) : 0, n_elites = v.size() >= 7 ? static_cast<std::size_t>(v[6]) : 0;
+      const auto E = static_cast<std::size_t>(members);
+      if (v.size() != 7 + n_mse + n_elites + 2 * E)
+        throw BadInput("resume file '" + resume->file().string() + "': not a fit of this ensemble");
+      report.epochs = static_cast<int>(v[0]);
+      report.updates = static_cast<int>(v[1]);
+      report.last_train_loss = v[2];
+      report.stop_reason = v[4] != 0.0 ? "stall" : "max_epochs";
+      auto at = v.begin() + 7;
+      report.holdout_mse.assign(at, at + static_cast<std::ptrdiff_t>(n_mse));
+      at += static_cast<std::ptrdiff_t>(n_mse);
+      for (std::size_t i = 0; i < n_elites; ++i) report.elites.push_back(static_cast<std::int64_t>(*at++));
+      std::vector<double> best(at, at + static_cast<std::ptrdiff_t>(E));
+      at += static_cast<std::ptrdiff_t>(E);
+      std::vector<bool> improved;
+      for (std::size_t i = 0; i < E; ++i) improved.push_back(*at++ != 0.0);
+      stopper.restore(std::move(best), static_cast<int>(v[3]), std::move(improved));
+      if (!s->tensors.empty()) best_weights = s->tensors;
+      first_epoch = s->next_epoch;
+      finished = s->complete;
+    }
+  }
   const auto long_opts = torch::TensorOptions().dtype(torch::kLong).device(x_train.device());
-  for (int epoch = 0; config_.max_epochs == 0 || epoch < config_.max_epochs; ++epoch) {
+  for (int epoch = first_epoch; !finished && (config_.max_epochs == 0 || epoch < config_.max_epochs); ++epoch) {
+    if (resume && epoch > first_epoch) resume->save(state(epoch, false), gen, metrics);
     std::vector<at::Tensor> perms;
     for (std::int64_t e = 0; e < members; ++e) perms.push_back(torch::randperm(n, gen, long_opts));
     const auto order = torch::stack(perms);  // [E, N]
@@ -155,13 +195,14 @@ EnsembleFitReport EnsembleTrainer::fit_split(const dynamics::EnsembleData& train
     }
   }
 
-  if (config_.restore_best) {
+  if (config_.restore_best && !finished) {
     torch::NoGradGuard no_grad;
     for (std::size_t i = 0; i < params.size(); ++i) params[i].copy_(best_weights[i]);
     report.holdout_mse = stopper.best();
     report.elites = lowest_members(report.holdout_mse, model_.n_elites());
     model_.set_elites(report.elites);
   }
+  if (resume && !finished) resume->save(state(report.epochs, true), gen, metrics);
   return report;
 }
 

@@ -15,6 +15,7 @@
 
 #include "ndrl/core/metrics.hpp"
 #include "ndrl/dynamics/gaussian_ensemble.hpp"
+#include "ndrl/train/fit_resume.hpp"
 
 namespace ndrl::train {
 
@@ -52,6 +53,12 @@ class EnsembleStopper {
   const std::vector<bool>& improved() const { return improved_; }  // by the last update
   const std::vector<double>& best() const { return best_; }
   int stall() const { return stall_; }
+  // A resumed fit puts back the state it saved.
+  void restore(std::vector<double> best, int stall, std::vector<bool> improved) {
+    best_ = std::move(best);
+    stall_ = stall;
+    improved_ = std::move(improved);
+  }
 
  private:
   double threshold_;
@@ -83,12 +90,15 @@ class EnsembleTrainer {
   // Shuffles `data` with `gen`, holds out floor(N * holdout_ratio) rows (the first ones after
   // the shuffle), then fit_split.
   EnsembleFitReport fit(const dynamics::EnsembleData& data, at::Generator& gen, MetricsLog* metrics = nullptr,
-                        const std::string& phase = "ensemble", std::int64_t step_offset = 0);
+                        const std::string& phase = "ensemble", std::int64_t step_offset = 0,
+                        FitResume* resume = nullptr);
   // Refits the input scaler on `train`, trains until the stopping rule fires, sets the elites.
   // Metrics per epoch at step step_offset + epoch: train_loss, holdout_mse (mean over elites).
+  // With `resume` (whose owner must hold the model and optimizer()) the fit saves its state
+  // after epochs and continues from a save of `phase` (see FitResume).
   EnsembleFitReport fit_split(const dynamics::EnsembleData& train, const dynamics::EnsembleData& holdout,
                               at::Generator& gen, MetricsLog* metrics = nullptr, const std::string& phase = "ensemble",
-                              std::int64_t step_offset = 0);
+                              std::int64_t step_offset = 0, FitResume* resume = nullptr);
 
   const EnsembleFitConfig& config() const { return config_; }
   torch::optim::Adam& optimizer() { return *optimizer_; }

@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "ndrl/core/config.hpp"
@@ -32,14 +33,43 @@ double mean_loss(const LossFn& loss, const WindowSet& data, int batch) {
 
 FitReport fit_windows(torch::nn::Module& model, torch::optim::Optimizer& optimizer, const LossFn& loss,
                       const WindowSet& train, const WindowSet& val, const FitConfig& config, int patience,
-                      at::Generator& gen, MetricsLog* metrics, const std::string& phase, std::int64_t step_offset) {
+                      at::Generator& gen, MetricsLog* metrics, const std::string& phase, std::int64_t step_offset,
+                      FitResume* resume) {
   config.validate("fit");
   FitReport report;
   report.stop_reason = "max_epochs";
   EarlyStopper stopper(patience);
   std::vector<at::Tensor> best_weights;
   const bool capped = config.max_updates > 0;
-  for (int epoch = 0; epoch < config.max_epochs; ++epoch) {
+  static const std::vector<std::string> reasons{"max_epochs", "patience", "max_updates"};
+  auto state = [&](int next_epoch, bool complete) {
+    FitResume::LoopState s{phase, next_epoch, complete, {}, best_weights};
+    const auto reason = std::find(reasons.begin(), reasons.end(), report.stop_reason) - reasons.begin();
+    s.scalars = {static_cast<double>(report.epochs), static_cast<double>(report.updates), report.last_train,
+                 report.last_val, stopper.best(), static_cast<double>(stopper.counter()),
+                 stopper.improved() ? 1.0 : 0.0, static_cast<double>(reason)};
+    return s;
+  };
+  int first_epoch = 0;
+  if (resume) {
+    if (const auto s = resume->restore(phase, gen, metrics)) {
+      if (s->scalars.size() != 8) throw BadInput("resume file '" + resume->file().string() + "': not a window fit");
+      report.epochs = static_cast<int>(s->scalars[0]);
+      report.updates = static_cast<int>(s->scalars[1]);
+      report.last_train = s->scalars[2];
+      report.last_val = s->scalars[3];
+      stopper.restore(s->scalars[4], static_cast<int>(s->scalars[5]), s->scalars[6] != 0.0);
+      report.stop_reason = reasons.at(static_cast<std::size_t>(s->scalars[7]));
+      best_weights = s->tensors;
+      if (s->complete) {
+        report.best_val = stopper.best();
+        return report;  // the owner's weights are the finished fit's
+      }
+      first_epoch = s->next_epoch;
+    }
+  }
+  for (int epoch = first_epoch; epoch < config.max_epochs; ++epoch) {
+    if (resume && epoch > first_epoch) resume->save(state(epoch, false), gen, metrics);
     if (capped && report.updates >= config.max_updates) {
       report.stop_reason = "max_updates";
       break;
@@ -84,6 +114,8 @@ FitReport fit_windows(torch::nn::Module& model, torch::optim::Optimizer& optimiz
     auto params = model.parameters();
     for (std::size_t i = 0; i < params.size(); ++i) params[i].copy_(best_weights[i]);
   }
+  // A finished fit is kept when it took a while, so what follows it (a GAN) can restart from it.
+  if (resume) resume->save(state(config.max_epochs, true), gen, metrics);
   return report;
 }
 

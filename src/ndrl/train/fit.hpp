@@ -13,6 +13,7 @@
 
 #include "ndrl/core/metrics.hpp"
 #include "ndrl/dynamics/transition_model.hpp"
+#include "ndrl/train/fit_resume.hpp"
 #include "ndrl/train/windows.hpp"
 
 namespace ndrl::train {
@@ -57,10 +58,14 @@ using LossFn = std::function<BatchLoss(const WindowSet& batch, bool training)>;
 // Shuffles `train` every epoch, takes batches in order (the last one may be partial), one
 // optimizer step per batch; the validation loss is the mean over validation batches (in
 // order) of the batch loss, computed without gradients. Metrics go to `metrics` under
-// `phase` (train_loss, val_loss) at step `step_offset + epoch`.
+// `phase` (train_loss, val_loss) at step `step_offset + epoch`. With `resume` the fit saves its
+// state after epochs (see FitResume; `resume`'s owner must hold `model` and `optimizer`) and,
+// when the file holds a save of `phase`, continues from it, or returns the saved report at once
+// when that fit had finished.
 FitReport fit_windows(torch::nn::Module& model, torch::optim::Optimizer& optimizer, const LossFn& loss,
                       const WindowSet& train, const WindowSet& val, const FitConfig& config, int patience,
-                      at::Generator& gen, MetricsLog* metrics, const std::string& phase, std::int64_t step_offset = 0);
+                      at::Generator& gen, MetricsLog* metrics, const std::string& phase, std::int64_t step_offset = 0,
+                      FitResume* resume = nullptr);
 
 // The N-ODE loss: free-running rollout from o_0 under the window's actions, mean squared error
 // over every state including t = 0 (which contributes zero).
