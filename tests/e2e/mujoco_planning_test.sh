@@ -46,8 +46,11 @@ grep -Eq "resuming after epoch [23] " "$tmp/killed/log.txt" || fail "the rerun d
 cmp -s "$tmp/whole/eval.csv" "$tmp/killed/eval.csv" || { fail "resumed eval.csv differs from the uninterrupted run"; diff "$tmp/whole/eval.csv" "$tmp/killed/eval.csv" | head; }
 [ "$(grep -c ',eval,mean_return,' "$tmp/killed/metrics.csv")" -eq 4 ] || fail "resumed metrics.csv does not hold 4 evaluations"
 
-if "$ndrl" plot "$tmp/whole" >"$tmp/plot" 2>&1; then
-  [ -s "$tmp/whole/figures/learning_curve.png" ] || fail "figure learning_curve missing"
+# All six methods on one panel, with the claims of spec §14 checked on them.
+if "$ndrl" plot "$tmp"/{sac,ode,sde,lode,lsde,mbpo} --out "$tmp/figures" >"$tmp/plot" 2>&1; then
+  for f in learning_curve.png claims.txt claims.csv; do [ -s "$tmp/figures/$f" ] || fail "figure $f missing"; done
+  grep -q "needs fewer env steps than SAC" "$tmp/figures/claims.txt" || fail "claims.txt has no SAC comparison"
+  grep -q "energy distance" "$tmp/figures/claims.txt" || fail "claims.txt has no model-quality comparison"
 else
   fail "plot:"; cat "$tmp/plot"
 fi

@@ -4,14 +4,16 @@ learning_curve: the mean evaluation return against counted env steps, one panel 
 setting, every method of the given runs on it, mean over seeds with the std over seeds shaded;
 predictions (when the runs hold predictions.csv): the first two principal components of 200
 predicted and real observations at 20, 60 and 100% of a model window, with the energy distance
-between them.
+between them. claims.txt / claims.csv: spec §14 checked on the given runs, at the budget they
+reached (the paper's curves run to 500k env steps; claims about asymptotic returns stay
+"undecided" below 250k), with the wall time per 1,000 env steps of each method.
 """
 from collections import defaultdict
 import os
 
 import numpy as np
 
-from common import parse_args, plt, read_csv, save
+from common import Claims, parse_args, plt, read_csv, save
 
 COLORS = {"sac": "0.3", "ode": "tab:blue", "sde": "tab:orange", "lode": "tab:green", "lsde": "tab:red", "mbpo": "tab:purple"}
 NAMES = {"sac": "SAC", "ode": "N-ODE", "sde": "N-SDE", "lode": "L-ODE", "lsde": "L-SDE", "mbpo": "MBPO"}
@@ -43,6 +45,8 @@ def main():
     # env -> method -> seed -> (steps, mean returns)
     curves = defaultdict(lambda: defaultdict(dict))
     predictions = []
+    energies = defaultdict(lambda: defaultdict(list))  # env -> method -> [(fraction -> energy)]
+    seconds = defaultdict(list)  # method -> seconds per 1,000 env steps, epochs after the first
     for run in args.run_dirs:
         cfg = top_level(os.path.join(run, "config.yaml"))
         cfg["_path"] = os.path.join(run, "config.yaml")
@@ -53,7 +57,14 @@ def main():
         curves[env_label(cfg)][cfg.get("method", "?")][cfg.get("seed", run)] = (steps, [np.mean(by_step[s]) for s in steps])
         path = os.path.join(run, "predictions.csv")
         if os.path.exists(path):
-            predictions.append((f"{NAMES.get(cfg.get('method'), cfg.get('method'))}, {env_label(cfg)}", read_csv(path)))
+            rows = read_csv(path)
+            predictions.append((f"{NAMES.get(cfg.get('method'), cfg.get('method'))}, {env_label(cfg)}", rows))
+            energies[env_label(cfg)][cfg.get("method", "?")].append(
+                {float(r["fraction"]): float(r["energy_distance"]) for r in rows})
+        path = os.path.join(run, "metrics.csv")
+        if os.path.exists(path):
+            timing = [(int(r["step"]), float(r["value"])) for r in read_csv(path) if r["metric"] == "seconds_per_1000_steps"]
+            seconds[cfg.get("method", "?")] += [v for step, v in sorted(timing)[1:]]  # epoch 0 holds the first GAN
 
     envs = sorted(curves)
     fig, axes = plt.subplots(1, len(envs), figsize=(5.5 * len(envs), 3.6), squeeze=False)
@@ -91,6 +102,72 @@ def main():
             ax.legend(fontsize=7)
         fig.suptitle(title, fontsize=9)
         save(fig, args.out, f"predictions_{i}")
+    check_claims(args, curves, energies, seconds)
+
+
+ASYMPTOTIC = 250_000  # env steps below which claims about asymptotic returns stay undecided
+
+
+def check_claims(args, curves, energies, seconds):
+    claims = Claims("mujoco-planning", args.run_dirs)
+    for env in sorted(curves):
+        methods = curves[env]
+        # Mean over seeds on the evaluation steps every run of the setting reached.
+        common = sorted(set.intersection(*[set(st) for seeds in methods.values() for st, _ in seeds.values()]))
+        if not common:
+            continue
+        mean = {m: np.array([np.mean([dict(zip(st, v))[s] for st, v in seeds.values()]) for s in common])
+                for m, seeds in methods.items()}
+        n_seeds = {m: len(seeds) for m, seeds in methods.items()}
+        last = common[-1]
+        budget = f"at {last:,} env steps ({', '.join(f'{NAMES.get(m, m)} {n_seeds[m]}' for m in sorted(mean))} seeds)"
+        final = {m: v[-1] for m, v in mean.items()}
+        ranking = ", ".join(f"{NAMES.get(m, m)} {final[m]:.0f}" for m in sorted(final, key=final.get, reverse=True))
+        if "lsde" in final and len(final) > 1:
+            best = max(final, key=final.get)
+            claims.check(f"{env}: L-SDE gives the best asymptotic return (§14 items 1, 4)",
+                         None if last < ASYMPTOTIC else best == "lsde", f"{budget}: {ranking}")
+        for sde, ode in (("sde", "ode"), ("lsde", "lode")):
+            if sde in mean and ode in mean:
+                auc = (np.mean(mean[sde]), np.mean(mean[ode]))
+                claims.check(f"{env}: {NAMES[sde]} learns faster and higher than {NAMES[ode]} (§14 item 2)",
+                             None if last < ASYMPTOTIC else bool(final[sde] > final[ode] and auc[0] > auc[1]),
+                             f"{budget}: final {final[sde]:.0f} vs {final[ode]:.0f}, mean over the curve {auc[0]:.0f} vs {auc[1]:.0f}")
+        if "sac" in mean:
+            target = final["sac"]
+            reach = {m: next((s for s, v in zip(common, mean[m]) if v >= target), None) for m in mean}
+            text = ", ".join(f"{NAMES.get(m, m)} {'never' if reach[m] is None else f'{reach[m]:,}'}" for m in sorted(mean))
+            swimmer = env.startswith("swimmer")
+            for m in ("sde", "lsde"):
+                if m not in mean:
+                    continue
+                faster = reach[m] is not None and reach[m] < reach["sac"]
+                claims.check(f"{env}: {NAMES[m]} needs fewer env steps than SAC to reach SAC's final return"
+                             + (" (§14 item 3 says: no such advantage on swimmer)" if swimmer else " (§14 item 3)"),
+                             (not faster) if swimmer else faster,
+                             f"{budget}: SAC's return at {last:,} is {target:.0f}; first evaluation at or above it: {text}")
+        if "mbpo" in mean and ("sde" in mean or "lsde" in mean):
+            sdes = [m for m in ("sde", "lsde") if m in mean]
+            claims.check(f"{env}: MBPO is below the SDE-based planners (§14 item 5; it fails completely in "
+                         "hopper no-pos / no-vel)", bool(all(final["mbpo"] < final[m] for m in sdes)),
+                         f"{budget}: MBPO {final['mbpo']:.0f}, " + ", ".join(f"{NAMES[m]} {final[m]:.0f}" for m in sdes))
+        e = {m: {f: np.mean([d[f] for d in ds]) for f in ds[0]} for m, ds in energies.get(env, {}).items()}
+        for better, worse in (("sde", "ode"), ("lsde", "lode"), ("lsde", "sde")):
+            if better in e and worse in e:
+                fr = sorted(set(e[better]) & set(e[worse]))
+                claims.check(f"{env}: {NAMES[better]}'s predicted observations match the real ones better than "
+                             f"{NAMES[worse]}'s (energy distance, §14 item 6)",
+                             bool(all(e[better][f] < e[worse][f] for f in fr)),
+                             ", ".join(f"{100 * f:.0f}%: {e[better][f]:.3f} vs {e[worse][f]:.3f}" for f in fr))
+    if seconds:
+        med = {m: float(np.median(v)) for m, v in seconds.items() if v}
+        ref = med.get("sac")
+        claims.check("wall time per 1,000 env steps grows SAC < N-ODE < L-SDE < L-ODE ~ N-SDE << MBPO (§14 item 7, "
+                     "walker2d ratios 1 : 2 : 3 : 4 : 4 : 18)", None,
+                     "median over epochs after the first, all given runs: " +
+                     ", ".join(f"{NAMES.get(m, m)} {v:.1f} s" + (f" ({v / ref:.1f}x SAC)" if ref else "")
+                               for m, v in sorted(med.items(), key=lambda kv: kv[1])))
+    claims.write(args.out)
 
 
 if __name__ == "__main__":
