@@ -24,3 +24,8 @@ add_executable(bench_planner planner_bench.cpp)
 target_link_libraries(bench_planner PRIVATE ndrl_torch benchmark::benchmark)
 target_precompile_headers(bench_planner REUSE_FROM ndrl_torch)
 add_dependencies(bench_planner ndrl_data)
+
+add_executable(bench_loop loop_bench.cpp)
+target_link_libraries(bench_loop PRIVATE ndrl_torch benchmark::benchmark)
+target_precompile_headers(bench_loop REUSE_FROM ndrl_torch)
+add_dependencies(bench_loop ndrl_data)

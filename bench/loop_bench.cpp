@@ -1,0 +1,69 @@
+// End-to-end env steps per second of each mujoco-planning method: one real epoch of the loop
+// (counted env steps with the method's actions, one SAC update per step, MBPO's model rollouts
+// and updates) at the configs' K, H and network sizes, after a short warm-up. The model round
+// before the epoch is timed apart (its budget is cut here: 2 model epochs, 20 GAN iterations),
+// since the full round's cost depends on the buffer size and the epoch index; a real run's
+// metrics.csv holds both (time/seconds_per_1000_steps, time/model_seconds).
+//   build/release/bin/bench_loop --benchmark_filter=hopper
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "ndrl/core/config.hpp"
+#include "ndrl/core/files.hpp"
+#include "ndrl/core/metrics.hpp"
+#include "ndrl/core/log.hpp"
+#include "ndrl/experiments/registry.hpp"
+
+namespace {
+
+void Loop(benchmark::State& state, const std::string& setting, const std::string& method, int steps) {
+  ndrl::init_logging("warn");
+  const auto dir = std::filesystem::temp_directory_path() / ("ndrl_bench_loop_" + std::to_string(::getpid()));
+  double loop_s = 0.0, model_s = 0.0;
+  for (auto _ : state) {
+    std::filesystem::remove_all(dir);
+    auto config = ndrl::Config::from_file(ndrl::data_path("configs/mujoco/" + setting + "/" + method + ".yaml").string());
+    config.apply_overrides({"epochs=1", "epoch_length=" + std::to_string(steps), "eval_episodes=1",
+                            "warmup_train_steps=1000", "warmup_val_steps=200", "ode_fit.max_epochs=2",
+                            "wgan.iterations=20", "mbpo.exploration_steps=1000", "threads=1"});
+    if (setting == "hopper") config.apply_override("env.fluid_density=1");  // the stochastic hopper (spec D1)
+    ndrl::experiments::run_experiment(config, dir.string());
+    const auto metrics = ndrl::MetricsLog::read(dir / "metrics.csv");
+    // seconds_per_1000_steps covers the epoch without its model round (and with one evaluation
+    // episode of the actor's mean, a small share).
+    loop_s = metrics.last("time", "seconds_per_1000_steps") * steps / 1000.0;
+    model_s = metrics.last("time", "model_seconds");
+    state.SetIterationTime(loop_s);
+  }
+  std::filesystem::remove_all(dir);
+  state.counters["env_steps_per_s"] = steps / loop_s;
+  state.counters["s_per_1000_steps"] = 1000.0 * loop_s / steps;
+  state.counters["model_round_s"] = model_s;
+}
+
+void register_all() {
+  for (const std::string setting : {"hopper", "walker2d"})
+    for (const std::string method : {"sac", "ode", "sde", "lode", "lsde", "mbpo"}) {
+      const int steps = method == "sac" ? 1000 : method == "mbpo" ? 500 : 200;
+      benchmark::RegisterBenchmark(("BM_Loop/" + setting + "/" + method).c_str(),
+                                   [=](benchmark::State& st) { Loop(st, setting, method, steps); })
+          ->Iterations(1)
+          ->UseManualTime()
+          ->Unit(benchmark::kSecond);
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_all();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
