@@ -111,13 +111,13 @@ job=$(cat "$out/slurm/job_id" 2>/dev/null)
 seen_squeue=0
 for ((i = 0; i < 480; i++)); do
   "$ndrl" sweep status "$out" >"$tmp/status.log" 2>&1
-  grep -qE "slurm (RUNNING|PENDING)" "$tmp/status.log" && seen_squeue=1
+  grep -qE "slurm (RUNNING|PENDING|CONFIGURING|COMPLETING)" "$tmp/status.log" && seen_squeue=1
   grep -q "4 cells: 4 done" "$tmp/status.log" && [ -z "$(squeue -h -j "$job" 2>/dev/null)" ] && break
   grep -qE " [1-9][0-9]* failed" "$tmp/status.log" && break
   sleep 0.5
 done
 grep -q "4 cells: 4 done" "$tmp/status.log" || { fail "the sweep did not finish:"; cat "$tmp/status.log"; logs; cat "$out"/slurm/*.out; }
-[ "$seen_squeue" -eq 1 ] || fail "sweep status never showed squeue's RUNNING/PENDING"
+[ "$seen_squeue" -eq 1 ] || fail "sweep status never showed a live squeue state (PENDING, CONFIGURING, RUNNING, COMPLETING)"
 for c in 000-seed-0 001-seed-1 002-seed-2 003-seed-3; do
   d="$out/cells/$c"
   grep -q '^state: done' "$d/sweep-status" || fail "$c: $(cat "$d/sweep-status")"
