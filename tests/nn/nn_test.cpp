@@ -40,6 +40,47 @@ TEST(Mlp, ForwardEqualsTheLayersWrittenOut) {
   EXPECT_TRUE(torch::allclose(mlp->forward(x), expected, 1e-6, 1e-6));
 }
 
+// Without gradients a tanh MLP runs on folded sigmoid weights; it must equal the tanh layers
+// written out (double precision reference), for 3-D inputs too, and follow weight updates.
+TEST(Mlp, NoGradTanhMlpEqualsTheTanhLayersAndFollowsWeightChanges) {
+  Mlp mlp(MlpSpec::uniform(5, 3, 32, 2, Activation::tanh));
+  auto gen = make_generator(2);
+  init_default(*mlp, gen);
+  auto reference = [&](const torch::Tensor& x) {
+    auto h = x.to(torch::kDouble);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const auto& l = mlp->layers()[i];
+      h = torch::linear(h, l->weight.to(torch::kDouble), l->bias.to(torch::kDouble));
+      if (i < 2) h = torch::tanh(h);
+    }
+    return h;
+  };
+  const auto x = torch::randn({6, 4, 5}, gen) * 3.0;
+  // Float rounding only: within 1e-6 of the output's scale (about 17 float ulps).
+  auto max_error = [&](const torch::Tensor& got) {
+    const auto ref = reference(x);
+    return (got.to(torch::kDouble) - ref).abs().max().item<double>() / std::max(1.0, ref.abs().max().item<double>());
+  };
+  {
+    torch::NoGradGuard no_grad;
+    const auto y = mlp->forward(x);
+    EXPECT_EQ(y.sizes(), (std::vector<std::int64_t>{6, 4, 3}));
+    EXPECT_LT(max_error(y), 1e-6);
+  }
+  // Training changes the weights in place: the next no-grad forward uses the new ones.
+  torch::optim::SGD opt(mlp->parameters(), torch::optim::SGDOptions(0.5));
+  opt.zero_grad();
+  mlp->forward(x).pow(2).sum().backward();
+  opt.step();
+  torch::NoGradGuard no_grad;
+  EXPECT_LT(max_error(mlp->forward(x)), 1e-6);
+  // and so does a load (copy into the parameters).
+  Mlp other(MlpSpec::uniform(5, 3, 32, 2, Activation::tanh));
+  init_default(*other, gen);
+  copy_state(*mlp, *other);
+  EXPECT_LT(max_error(mlp->forward(x)), 1e-6);
+}
+
 TEST(Init, DefaultIsUniformWithinOneOverSqrtFanIn) {
   Mlp mlp(MlpSpec::uniform(400, 10, 300, 1, Activation::relu));
   auto gen = make_generator(2);

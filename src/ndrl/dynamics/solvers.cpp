@@ -35,11 +35,13 @@ at::Tensor ode_step(Solver solver, const VectorField& f, const at::Tensor& y, do
       return y + (h / 6) * (k1 + 2 * k2 + 2 * k3 + k4);
     }
     case Solver::rk4_38: {
+      // Each stage input is built by one out-of-place add and in-place axpys on that fresh
+      // tensor (nothing saved for backward is overwritten): 10 element-wise passes, not 16.
       const auto k1 = f(y);
-      const auto k2 = f(y + (h / 3) * k1);
-      const auto k3 = f(y + h * (k2 - k1 / 3));
-      const auto k4 = f(y + h * (k1 - k2 + k3));
-      return y + (h / 8) * (k1 + 3 * (k2 + k3) + k4);
+      const auto k2 = f(torch::add(y, k1, h / 3));
+      const auto k3 = f(torch::add(y, k2, h).sub_(k1, h / 3));
+      const auto k4 = f(torch::add(y, k1, h).sub_(k2, h).add_(k3, h));
+      return torch::add(y, k1, h / 8).add_(k2, 3 * h / 8).add_(k3, 3 * h / 8).add_(k4, h / 8);
     }
   }
   return y;

@@ -1,5 +1,7 @@
 #include "ndrl/nn/mlp.hpp"
 
+#include <cstring>
+
 #include <torch/torch.h>
 
 #include "ndrl/core/config.hpp"
@@ -70,7 +72,62 @@ MlpImpl::MlpImpl(MlpSpec spec) : spec_(std::move(spec)) {
   }
 }
 
+bool MlpImpl::fold_tanh() const {
+  return spec_.activation == Activation::tanh && !spec_.layer_norm && !spec_.hidden.empty() &&
+         !torch::GradMode::is_enabled();
+}
+
+const std::vector<std::pair<torch::Tensor, torch::Tensor>>& MlpImpl::folded() {
+  auto same = [](const torch::Tensor& a, const torch::Tensor& b) {
+    if (a.sizes() != b.sizes() || a.scalar_type() != b.scalar_type()) return false;
+    if (a.is_cpu() && b.is_cpu() && a.is_contiguous() && b.is_contiguous())
+      return std::memcmp(a.data_ptr(), b.data_ptr(), a.numel() * a.element_size()) == 0;
+    return torch::equal(a, b);
+  };
+  bool fresh = !folded_.empty() && folded_from_.size() == 2 * layers_.size();
+  for (std::size_t i = 0; fresh && i < layers_.size(); ++i)
+    fresh = same(layers_[i]->weight, folded_from_[2 * i]) && same(layers_[i]->bias, folded_from_[2 * i + 1]);
+  if (fresh) return folded_;
+  torch::NoGradGuard no_grad;
+  folded_from_.clear();
+  for (const auto& l : layers_) {
+    folded_from_.push_back(l->weight.detach().clone());
+    folded_from_.push_back(l->bias.detach().clone());
+  }
+  const std::size_t n_hidden = spec_.hidden.size();
+  folded_.clear();
+  for (std::size_t i = 0; i <= n_hidden; ++i) {
+    const auto& w = layers_[i]->weight;  // [out, in]
+    auto b = layers_[i]->bias.clone();
+    auto wt = w.t().clone();  // [in, out]
+    if (i > 0) {              // the input is s = (tanh + 1) / 2: W tanh + b = 2W s + (b - W 1)
+      b.sub_(w.sum(1));
+      wt.mul_(2.0);
+    }
+    if (i < n_hidden) {  // sigmoid(2h) follows
+      wt.mul_(2.0);
+      b.mul_(2.0);
+    }
+    folded_.emplace_back(wt.contiguous(), b);
+  }
+  return folded_;
+}
+
+torch::Tensor MlpImpl::forward_folded(torch::Tensor x) {
+  const auto& f = folded();
+  const std::size_t n_hidden = spec_.hidden.size();
+  for (std::size_t i = 0; i < n_hidden; ++i) x = torch::addmm(f[i].second, x.reshape({-1, x.size(-1)}), f[i].first).sigmoid_();
+  const auto& last = f[n_hidden];
+  auto out = torch::addmm(last.second, x, last.first);
+  return out;
+}
+
 torch::Tensor MlpImpl::forward(torch::Tensor x) {
+  if (fold_tanh()) {
+    auto shape = x.sizes().vec();
+    shape.back() = spec_.out;
+    return activate(forward_folded(x).view(shape), spec_.output_activation);
+  }
   const std::size_t n_hidden = spec_.hidden.size();
   for (std::size_t i = 0; i < n_hidden; ++i) {
     x = layers_[i]->forward(x);

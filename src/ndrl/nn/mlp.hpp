@@ -42,9 +42,21 @@ class MlpImpl : public torch::nn::Module {
   std::vector<torch::nn::Linear>& layers() { return layers_; }
 
  private:
+  // Without gradients, a tanh MLP runs as a sigmoid MLP with folded weights:
+  // tanh(h) = 2 sigmoid(2h) - 1, the 2 folded into the layer before, the "2 s - 1" into the
+  // layer after (W (2 s - 1) + b = 2W s + (b - W 1)). One in-place sigmoid per hidden layer
+  // instead of four passes. The folded weights are rebuilt whenever a weight differs from the
+  // copy they were folded from (compared bytewise: optimizers step through .data(), which
+  // leaves the parameters' version counters alone).
+  bool fold_tanh() const;
+  const std::vector<std::pair<torch::Tensor, torch::Tensor>>& folded();
+  torch::Tensor forward_folded(torch::Tensor x);
+
   MlpSpec spec_;
   std::vector<torch::nn::Linear> layers_;
   std::vector<torch::nn::LayerNorm> norms_;
+  std::vector<std::pair<torch::Tensor, torch::Tensor>> folded_;  // (W^T, b) per layer
+  std::vector<torch::Tensor> folded_from_;  // copies of the weights and biases folded
 };
 TORCH_MODULE(Mlp);
 
