@@ -209,6 +209,17 @@ struct SweepArgs {
   int cell = 0;
 };
 
+// `sweep status` takes the sweep directory or the sweep file, which names its default directory
+// runs/sweeps/<name> (the one `ndrl sweep FILE` without --out uses).
+std::filesystem::path sweep_dir_of(const std::string& arg) {
+  if (!std::filesystem::is_regular_file(arg)) return arg;
+  const auto dir = experiments::default_sweep_dir(experiments::read_sweep_file(arg));
+  if (!std::filesystem::exists(dir / "sweep.yaml"))
+    throw BadInput("sweep status: '" + arg + "' has no sweep directory at its default '" + dir.string() +
+                   "' (not run yet, or run with --out: give that directory)");
+  return dir;
+}
+
 int cmd_sweep(const SweepArgs& args, const std::string& log_level) {
   if (args.file.empty()) throw BadInput("sweep: give a sweep file (ndrl sweep SWEEP.yaml), or `ndrl sweep status DIR`");
   const auto spec = experiments::read_sweep_file(args.file);
@@ -306,7 +317,9 @@ int main(int argc, char** argv) {
   sweep_cmd->require_subcommand(0, 1);
   auto* sweep_status_cmd = sweep_cmd->add_subcommand(
       "status", "Each cell's state from its run directory, with squeue/sacct's view of a submitted Slurm job");
-  sweep_status_cmd->add_option("dir", sweep.dir, "Sweep directory")->required();
+  sweep_status_cmd
+      ->add_option("dir", sweep.dir, "Sweep directory, or the sweep file (then its default directory runs/sweeps/<name>)")
+      ->required();
   auto* sweep_cell_cmd = sweep_cmd->add_subcommand(
       "run-cell", "Run one cell of a sweep directory and record its status (what each launcher's task runs)");
   sweep_cell_cmd->add_option("dir", sweep.dir, "Sweep directory")->required();
@@ -337,7 +350,7 @@ int main(int argc, char** argv) {
     if (*fit_cmd) return cmd_fit_model(fit);
     if (*run_cmd) return cmd_run(run_config, run_out, run_overrides);
     if (*plot_cmd) return cmd_plot(plot_dirs, plot_out);
-    if (*sweep_status_cmd) return experiments::print_sweep_status(experiments::load_sweep(sweep.dir));
+    if (*sweep_status_cmd) return experiments::print_sweep_status(experiments::load_sweep(sweep_dir_of(sweep.dir)));
     if (*sweep_cell_cmd)
       return experiments::run_sweep_cell(experiments::load_sweep(sweep.dir), sweep.cell, threads, log_level);
     if (*sweep_cmd) return cmd_sweep(sweep, log_level);

@@ -120,6 +120,13 @@ grep -q "4/4 cells done" "$tmp/run4.log" || fail "run 4: $(tail -1 "$tmp/run4.lo
   fail "run 5 had work to do: $(head -1 "$tmp/run5.log")"
 "$ndrl" sweep status "$out" >"$tmp/status.log" 2>&1 && grep -q "4 cells: 4 done" "$tmp/status.log" ||
   { fail "sweep status"; cat "$tmp/status.log"; }
+# The sweep file stands for its default directory runs/sweeps/<name> (relative to the working
+# directory); without one there the error names it.
+mkdir -p "$tmp/wd/runs/sweeps" && ln -s "$out" "$tmp/wd/runs/sweeps/tiny"
+(cd "$tmp/wd" && "$ndrl" sweep status "$tmp/tiny.yaml") >"$tmp/status2.log" 2>&1 && grep -q "4 cells: 4 done" "$tmp/status2.log" ||
+  { fail "sweep status of the sweep file"; cat "$tmp/status2.log"; }
+(cd "$tmp" && "$ndrl" sweep status "$tmp/tiny.yaml") >"$tmp/status3.log" 2>&1
+[ $? -eq 2 ] && grep -q "runs/sweeps/tiny" "$tmp/status3.log" || fail "sweep status without a directory: $(cat "$tmp/status3.log")"
 # Another sweep in the same directory is refused.
 sed 's/seed: \[0, 1, 2, 3\]/seed: [0, 1]/' "$tmp/tiny.yaml" >"$tmp/other.yaml"
 "$ndrl" sweep "$tmp/other.yaml" --out "$out" >"$tmp/other.log" 2>&1

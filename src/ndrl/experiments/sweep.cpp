@@ -266,9 +266,9 @@ std::string local_time_text() {
   return buffer;
 }
 
-fs::path default_sweep_dir(const SweepSpec& spec) { return fs::path("runs") / "sweeps" / spec.name; }
-
 }  // namespace
+
+fs::path default_sweep_dir(const SweepSpec& spec) { return fs::path("runs") / "sweeps" / spec.name; }
 
 std::string SweepSetting::assignment() const { return key + "=" + flow_text(value); }
 

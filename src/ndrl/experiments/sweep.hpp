@@ -162,6 +162,9 @@ struct Sweep {
   void write_index() const;
 };
 
+// runs/sweeps/<name>: where `ndrl sweep FILE` puts a sweep without --out (relative to the working directory).
+std::filesystem::path default_sweep_dir(const SweepSpec& spec);
+
 // Checks every cell and picks the directory (`out`, or runs/sweeps/<name>); a directory that
 // holds another resolved sweep is refused. With `create`, makes the directory and writes
 // sweep.yaml and sweep.csv (a rerun of the same sweep reopens it).
