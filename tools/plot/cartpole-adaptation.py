@@ -69,6 +69,7 @@ def main():
 
 RANGES = {"deterministic": (1.8, 3.2), "stochastic": (2.6, 3.8)}  # the lengths of Fig. 4a and 4b
 CLOSE = 25  # largest mean-return gap (of 500) we call "nearly identical"
+DECLINE = -0.5  # a decline is a clear rank trend over the lengths, not one dip in a flat curve
 
 
 def check_claims(args, curves, efficiency):
@@ -117,7 +118,8 @@ def check_claims(args, curves, efficiency):
             c = curve(setting, p)
             if len(c) >= 3:
                 rho = spearman(list(c), list(c.values()))
-                claims.check(f"{setting}: {NAMES[p]} declines with L (Spearman rank correlation < 0)", bool(rho < 0),
+                claims.check(f"{setting}: {NAMES[p]} declines with L (Spearman rank correlation <= {DECLINE})",
+                             bool(rho <= DECLINE),
                              f"rho {rho:+.2f}; " + ", ".join(f"{L:g}: {v:.0f}" for L, v in c.items()))
     det, sto = curve("deterministic", "source"), curve("stochastic", "source")
     common = [L for L in det if L in sto]
