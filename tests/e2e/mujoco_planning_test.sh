@@ -29,6 +29,9 @@ for m in sac ode sde lode lsde mbpo; do
 done
 grep -q ',gan,critic_loss,' "$tmp/lsde/metrics.csv" || fail "lsde: no GAN losses"
 grep -q ',lode,val_loss,' "$tmp/lode/metrics.csv" || fail "lode: no ELBO validation loss"
+# MBPO's ensemble refits inside the epoch count as its model training (they once logged as ~0 s).
+awk -F, '$3 == "model_seconds" {n++; if ($4 < 0.001) bad = 1} END {exit bad || n != 2}' "$tmp/mbpo/metrics.csv" ||
+  fail "mbpo: model_seconds does not time the ensemble refits"
 
 # Kill and resume: the same command after SIGKILL continues from the last checkpoint.
 long=("${tiny[@]}" epochs=4)
@@ -51,6 +54,8 @@ if "$ndrl" plot "$tmp"/{sac,ode,sde,lode,lsde,mbpo} --out "$tmp/figures" >"$tmp/
   for f in learning_curve.png claims.txt claims.csv; do [ -s "$tmp/figures/$f" ] || fail "figure $f missing"; done
   grep -q "needs fewer env steps than SAC" "$tmp/figures/claims.txt" || fail "claims.txt has no SAC comparison"
   grep -q "energy distance" "$tmp/figures/claims.txt" || fail "claims.txt has no model-quality comparison"
+  grep -q "MBPO [0-9.]* s = [0-9.]*x SAC \[[0-9.]* s\]" "$tmp/figures/claims.txt" ||
+    fail "claims.txt has no whole-epoch and stepping wall time for MBPO"
 else
   fail "plot:"; cat "$tmp/plot"
 fi

@@ -46,7 +46,9 @@ def main():
     curves = defaultdict(lambda: defaultdict(dict))
     predictions = []
     energies = defaultdict(lambda: defaultdict(list))  # env -> method -> [(fraction -> energy)]
-    seconds = defaultdict(list)  # method -> seconds per 1,000 env steps, epochs after the first
+    # method -> {"stepping" (model training excluded), "whole"} -> seconds per 1,000 env steps,
+    # epochs after the first
+    seconds = defaultdict(lambda: defaultdict(list))
     for run in args.run_dirs:
         cfg = top_level(os.path.join(run, "config.yaml"))
         cfg["_path"] = os.path.join(run, "config.yaml")
@@ -63,8 +65,14 @@ def main():
                 {float(r["fraction"]): float(r["energy_distance"]) for r in rows})
         path = os.path.join(run, "metrics.csv")
         if os.path.exists(path):
-            timing = [(int(r["step"]), float(r["value"])) for r in read_csv(path) if r["metric"] == "seconds_per_1000_steps"]
-            seconds[cfg.get("method", "?")] += [v for step, v in sorted(timing)[1:]]  # epoch 0 holds the first GAN
+            rows = read_csv(path)
+            stepping = sorted((int(r["step"]), float(r["value"])) for r in rows if r["metric"] == "seconds_per_1000_steps")
+            epochs = sorted((int(r["step"]), float(r["value"])) for r in rows if r["metric"] == "epoch_seconds")
+            # whole epoch (model training and evaluation included) per 1,000 of its env steps
+            whole = [1000.0 * v / (step - prev) for (prev, _), (step, v) in zip([(0, 0.0)] + epochs, epochs) if step > prev]
+            method = cfg.get("method", "?")
+            seconds[method]["stepping"] += [v for _, v in stepping[1:]]  # epoch 0 holds the first GAN
+            seconds[method]["whole"] += whole[1:]
 
     envs = sorted(curves)
     fig, axes = plt.subplots(1, len(envs), figsize=(5.5 * len(envs), 3.6), squeeze=False)
@@ -152,21 +160,27 @@ def check_claims(args, curves, energies, seconds):
                          "hopper no-pos / no-vel)", bool(all(final["mbpo"] < final[m] for m in sdes)),
                          f"{budget}: MBPO {final['mbpo']:.0f}, " + ", ".join(f"{NAMES[m]} {final[m]:.0f}" for m in sdes))
         e = {m: {f: np.mean([d[f] for d in ds]) for f in ds[0]} for m, ds in energies.get(env, {}).items()}
+        partial = "no-pos" in env or "no-vel" in env
         for better, worse in (("sde", "ode"), ("lsde", "lode"), ("lsde", "sde")):
-            if better in e and worse in e:
+            # §14 item 6 claims L-SDE over N-SDE only in the partially observed variants
+            if better in e and worse in e and (partial or worse != "sde"):
                 fr = sorted(set(e[better]) & set(e[worse]))
                 claims.check(f"{env}: {NAMES[better]}'s predicted observations match the real ones better than "
                              f"{NAMES[worse]}'s (energy distance, §14 item 6)",
                              bool(all(e[better][f] < e[worse][f] for f in fr)),
                              ", ".join(f"{100 * f:.0f}%: {e[better][f]:.3f} vs {e[worse][f]:.3f}" for f in fr))
     if seconds:
-        med = {m: float(np.median(v)) for m, v in seconds.items() if v}
-        ref = med.get("sac")
+        def medians(kind):
+            return {m: float(np.median(v[kind])) for m, v in seconds.items() if v[kind]}
+        whole, stepping = medians("whole"), medians("stepping")
+        ref = whole.get("sac")
         claims.check("wall time per 1,000 env steps grows SAC < N-ODE < L-SDE < L-ODE ~ N-SDE << MBPO (§14 item 7, "
                      "walker2d ratios 1 : 2 : 3 : 4 : 4 : 18)", None,
-                     "median over epochs after the first, all given runs: " +
-                     ", ".join(f"{NAMES.get(m, m)} {v:.1f} s" + (f" ({v / ref:.1f}x SAC)" if ref else "")
-                               for m, v in sorted(med.items(), key=lambda kv: kv[1])))
+                     "median over epochs after the first, all given runs, whole epoch (model training and "
+                     "evaluation included; in brackets without model training): " +
+                     ", ".join(f"{NAMES.get(m, m)} {v:.1f} s" + (f" = {v / ref:.1f}x SAC" if ref else "") +
+                               (f" [{stepping[m]:.1f} s]" if m in stepping else "")
+                               for m, v in sorted(whole.items(), key=lambda kv: kv[1])))
     claims.write(args.out)
 
 

@@ -128,8 +128,8 @@ class PlanningRun {
       Rng rng = Rng::derive(seed_, "epoch." + std::to_string(i));
       if (planner_)
         models_->train_round(train_buf_.all(), val_buf_.all(), {}, stats_.snapshot(spec_.act_dim), i, metrics_, gen);
-      const auto model_s = seconds_since(start);
-      if (mbpo()) run_mbpo_epoch(i, gen, rng); else run_epoch(i, gen, rng);
+      auto model_s = seconds_since(start);
+      if (mbpo()) model_s += run_mbpo_epoch(i, gen, rng); else run_epoch(i, gen, rng);
       const double mean_return = evaluate(i);
       if (planner_) write_predictions(gen);
       const double epoch_s = seconds_since(start);
@@ -255,8 +255,10 @@ class PlanningRun {
 
   // One MBPO epoch (spec §9.2, §9.4): every retrain_every steps a refit of the ensemble on the
   // env pool and a rollout into the model pool; each real step a stochastic actor action and up
-  // to updates_per_step SAC updates on mixed batches, throttled.
-  void run_mbpo_epoch(int epoch, at::Generator& gen, Rng& rng) {
+  // to updates_per_step SAC updates on mixed batches, throttled. Returns the seconds spent
+  // fitting the ensemble (the epoch's model training; the rollouts count as stepping).
+  double run_mbpo_epoch(int epoch, at::Generator& gen, Rng& rng) {
+    double fit_s = 0.0;
     const int horizon = agents::rollout_horizon(c_.mbpo, epoch);
     const auto capacity = agents::model_pool_capacity(c_.mbpo, horizon, c_.epoch_length);
     if (!model_pool_) model_pool_ = std::make_unique<agents::ReplayBuffer>(capacity, spec_.obs_dim, spec_.act_dim);
@@ -267,9 +269,11 @@ class PlanningRun {
     int episode_length = 0;
     for (int step = 0; step < c_.epoch_length; ++step) {
       if (step > 0 && step % c_.mbpo.retrain_every == 0) {
+        const auto fit_start = std::chrono::steady_clock::now();
         const auto pool = replay_.state();
         const auto fit = models_->ensemble_trainer().fit(
             dynamics::make_ensemble_data(pool.obs, pool.action, pool.reward, pool.next_obs), gen);
+        fit_s += seconds_since(fit_start);
         const auto rollout = agents::rollout_ensemble(*models_->ens, agent_, replay_, *model_pool_, task_, horizon,
                                                       c_.mbpo.rollout_batch, gen, rng);
         metrics_.add(progress_.env_steps, "mbpo", "ensemble_epochs", fit.epochs);
@@ -303,6 +307,7 @@ class PlanningRun {
     }
     metrics_.add(progress_.env_steps, "train", "sac_updates", static_cast<double>(progress_.sac_updates));
     metrics_.add(progress_.env_steps, "mbpo", "rollout_horizon", horizon);
+    return fit_s;
   }
 
   // mujoco-pipeline.md §8: the actor's mean action on observations normalised with the current
