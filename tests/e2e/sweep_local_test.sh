@@ -2,7 +2,8 @@
 # ndrl sweep with the local launcher on a tiny 4-cell cartpole-transition sweep: two cells at
 # once, a cell that fails (its directory holds another run's config) and one that crashes (its
 # ndrl run killed by SIGKILL) without stopping the rest, an interrupted launcher resumed by a
-# rerun that skips the finished cells, and `ndrl plot SWEEP_DIR` against a hand computation.
+# rerun that skips the finished cells, two launchers sharing one sweep, and `ndrl plot SWEEP_DIR`
+# against a hand computation.
 set -u
 ndrl="$1"; root="$2"
 tmp=$(mktemp -d)
@@ -131,6 +132,29 @@ mkdir -p "$tmp/wd/runs/sweeps" && ln -s "$out" "$tmp/wd/runs/sweeps/tiny"
 sed 's/seed: \[0, 1, 2, 3\]/seed: [0, 1]/' "$tmp/tiny.yaml" >"$tmp/other.yaml"
 "$ndrl" sweep "$tmp/other.yaml" --out "$out" >"$tmp/other.log" 2>&1
 [ $? -eq 2 ] && grep -q "holds another sweep" "$tmp/other.log" || fail "another sweep was not refused: $(cat "$tmp/other.log")"
+
+# Two launchers on one sweep at once (two shells, or a local sweep beside Slurm tasks): every
+# cell runs exactly once, each launcher skipping what the other has taken.
+twin="$tmp/twin"
+"$ndrl" sweep "$tmp/tiny.yaml" --out "$twin" --jobs 1 >"$tmp/twin1.log" 2>&1 &
+twin1=$!
+"$ndrl" sweep "$tmp/tiny.yaml" --out "$twin" --jobs 1 >"$tmp/twin2.log" 2>&1
+rc2=$?
+wait "$twin1"
+rc1=$?
+[ "$rc1" -eq 0 ] && [ "$rc2" -eq 0 ] || { fail "twin launchers exited $rc1 and $rc2"; cat "$tmp/twin1.log" "$tmp/twin2.log"; }
+for c in 000-seed-0 001-seed-1 002-seed-2 003-seed-3; do
+  s=$(sed -n 's/^state: //p' "$twin/cells/$c/sweep-status" 2>/dev/null)
+  a=$(sed -n 's/^attempt: //p' "$twin/cells/$c/sweep-status" 2>/dev/null)
+  runs=$(grep -c '^==== .* attempt ' "$twin/cells/$c/stdout.log" 2>/dev/null)
+  [ "$s" = done ] && [ "$a" = 1 ] && [ "$runs" = 1 ] || fail "twin launchers: cell $c is '$s', attempt '$a', run $runs times"
+done
+# A cell whose run.lock is held is skipped by run-cell (exit 75), its status untouched.
+cp "$twin/cells/000-seed-0/sweep-status" "$tmp/twin0.status"
+flock "$twin/cells/000-seed-0/run.lock" "$ndrl" sweep run-cell "$twin" 0 >"$tmp/busy.log" 2>&1
+[ $? -eq 75 ] && grep -q "is being run by another process" "$tmp/busy.log" ||
+  fail "run-cell on a locked cell: $(cat "$tmp/busy.log")"
+cmp -s "$tmp/twin0.status" "$twin/cells/000-seed-0/sweep-status" || fail "run-cell on a locked cell changed its status"
 
 # Aggregation: summary.csv's row for W1 of the N-ODE's x at t=3, recomputed from the four
 # cells' distribution_match.csv (mean, population std, IQM of 4 = mean of the middle two).

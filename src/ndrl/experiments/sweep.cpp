@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <sched.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -507,6 +508,22 @@ int run_sweep_cell(const Sweep& sweep, int index, int threads, const std::string
   const SweepCell& cell = sweep.cells[static_cast<std::size_t>(index)];
   const fs::path dir = sweep.cell_dir(cell);
   fs::create_directories(dir);
+  // One run per cell at a time, whichever launcher (two local sweeps, a Slurm task next to a
+  // local sweep) asks: an exclusive lock on <cell>/run.lock, held until this process and the
+  // ndrl run it starts (which inherits the descriptor) have both ended, so it is never left
+  // behind by a crash. A cell whose lock is held is skipped with kCellBusyExit.
+  const fs::path lock_path = dir / "run.lock";
+  const int lock_fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT, 0644);
+  if (lock_fd < 0) throw Error(ExitCode::failure, "cannot open '" + lock_path.string() + "': " + std::strerror(errno));
+  if (::flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(lock_fd);
+    if (err != EWOULDBLOCK)
+      throw Error(ExitCode::failure, "cannot lock '" + lock_path.string() + "': " + std::strerror(err));
+    std::printf("cell %d (%s) is being run by another process (%s is locked); skipped\n", index, cell.name.c_str(),
+                lock_path.c_str());
+    return kCellBusyExit;
+  }
   const CellStatus previous = read_cell_status(dir);
   if (previous.state == CellState::done) {
     std::printf("cell %d (%s) is already done\n", index, cell.name.c_str());
@@ -615,6 +632,17 @@ int run_sweep_local(const Sweep& sweep, const LocalOptions& options) {
     while (!g_stop_signal && static_cast<int>(running.size()) < jobs && next < todo.size()) {
       const SweepCell& cell = sweep.cells[static_cast<std::size_t>(todo[next++])];
       const fs::path dir = sweep.cell_dir(cell);
+      // Another launcher may have taken or finished this cell since the list was made.
+      const CellStatus now = read_cell_status(dir);
+      if (now.state == CellState::done) {
+        ++done;
+        progress(cell, "done by another process; skipped");
+        continue;
+      }
+      if (running_here(now)) {
+        progress(cell, "is being run by process " + std::to_string(now.pid) + "; skipped");
+        continue;
+      }
       fs::create_directories(dir);
       const pid_t pid = spawn({exe, "--threads", std::to_string(threads), "--log-level", options.log_level, "sweep",
                                "run-cell", sweep_dir, std::to_string(cell.index)},
@@ -641,6 +669,11 @@ int run_sweep_local(const Sweep& sweep, const LocalOptions& options) {
     const SweepCell& cell = sweep.cells[static_cast<std::size_t>(it->second)];
     running.erase(it);
     const fs::path dir = sweep.cell_dir(cell);
+    if (WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == kCellBusyExit) {
+      // Its lock was held: another process runs it and records its end.
+      progress(cell, "is being run by another process; skipped");
+      continue;
+    }
     CellStatus s = read_cell_status(dir);
     if (s.state == CellState::running || s.state == CellState::pending) {
       // The supervisor itself died before it could record the end.

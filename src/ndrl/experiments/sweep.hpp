@@ -197,7 +197,9 @@ std::string slurm_script(const Sweep& sweep, const std::vector<int>& cells, cons
                          const std::string& log_level);
 
 // `ndrl sweep run-cell DIR INDEX`: runs one cell's `ndrl run` (output to <cell>/stdout.log)
-// and records its status. Returns 0 when done, 1 when failed, 128 + signal when interrupted.
+// and records its status. Returns 0 when done, 1 when failed, 128 + signal when interrupted,
+// kCellBusyExit (touching nothing) when another process holds the cell's run.lock.
+inline constexpr int kCellBusyExit = 75;  // EX_TEMPFAIL
 int run_sweep_cell(const Sweep& sweep, int index, int threads, const std::string& log_level);
 
 // `ndrl sweep status DIR`: every cell's state, with Slurm's view where a job was submitted and
