@@ -321,7 +321,8 @@ int main(int argc, char** argv) {
       ->add_option("dir", sweep.dir, "Sweep directory, or the sweep file (then its default directory runs/sweeps/<name>)")
       ->required();
   auto* sweep_cell_cmd = sweep_cmd->add_subcommand(
-      "run-cell", "Run one cell of a sweep directory and record its status (what each launcher's task runs)");
+      "run-cell", "Run one cell of a sweep directory and record its status (what each launcher's task runs); "
+      "exits 75 and touches nothing when another process holds the cell's run.lock");
   sweep_cell_cmd->add_option("dir", sweep.dir, "Sweep directory")->required();
   sweep_cell_cmd->add_option("cell", sweep.cell, "Cell index (sweep.csv)")->required();
   sweep_cell_cmd->group("");
