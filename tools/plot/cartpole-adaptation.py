@@ -118,9 +118,10 @@ def check_claims(args, curves, efficiency):
             c = curve(setting, p)
             if len(c) >= 3:
                 rho = spearman(list(c), list(c.values()))
+                trend = "flat: the same return at every length" if np.isnan(rho) else f"rho {rho:+.2f}"
                 claims.check(f"{setting}: {NAMES[p]} declines with L (Spearman rank correlation <= {DECLINE})",
                              bool(rho <= DECLINE),
-                             f"rho {rho:+.2f}; " + ", ".join(f"{L:g}: {v:.0f}" for L, v in c.items()))
+                             f"{trend}; " + ", ".join(f"{L:g}: {v:.0f}" for L, v in c.items()))
     det, sto = curve("deterministic", "source"), curve("stochastic", "source")
     common = [L for L in det if L in sto]
     if common:
