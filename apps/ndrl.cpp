@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -176,22 +177,47 @@ int run_plot_script(const std::string& name, const std::vector<std::string>& dir
   std::string command = std::string(python) + " '" + script.string() + "'";
   if (!out.empty()) command += " --out '" + out + "'";
   for (const auto& dir : dirs) command += " '" + dir + "'";
+  std::fflush(stdout);  // what was printed before comes first
   const int rc = std::system(command.c_str());
   if (rc != 0) throw Error(ExitCode::failure, "plot: " + script.string() + " failed (status " + std::to_string(rc) + ")");
   return 0;
 }
 
-int cmd_plot(const std::vector<std::string>& run_dirs, const std::string& out) {
-  if (run_dirs.size() == 1 && experiments::is_sweep_dir(run_dirs[0])) {
-    experiments::aggregate_sweep(experiments::load_sweep(run_dirs[0]));
-    return run_plot_script("sweep", run_dirs, out);
+// The experiment a run directory holds (its config.yaml's `experiment`).
+std::string run_experiment_name(const std::filesystem::path& dir) {
+  const auto config_file = dir / "config.yaml";
+  if (!std::filesystem::exists(config_file)) throw BadInput("'" + dir.string() + "' is not a run directory (no config.yaml)");
+  const YAML::Node config = YAML::Load(read_file(config_file));
+  return config["experiment"] ? config["experiment"].Scalar() : "fit-model";
+}
+
+// A sweep directory: the aggregate (summary.csv, curves.csv, figures/curve_*, figures/iqm), then
+// each experiment's own figures and claims over the sweep's finished cells (its seeds together)
+// in figures/<experiment>/, as `ndrl plot CELL_DIR...` would draw them.
+int plot_sweep(const std::string& dir, const std::string& out) {
+  const auto sweep = experiments::load_sweep(dir);
+  experiments::aggregate_sweep(sweep);
+  run_plot_script("sweep", {dir}, out);
+  std::map<std::string, std::vector<std::string>> done;  // experiment -> finished cell dirs
+  for (const auto& cell : sweep.cells) {
+    const auto cell_dir = sweep.cell_dir(cell);
+    if (experiments::read_cell_status(cell_dir).state == experiments::CellState::done)
+      done[run_experiment_name(cell_dir)].push_back(cell_dir.string());
   }
+  const std::filesystem::path figures = out.empty() ? sweep.dir / "figures" : std::filesystem::path(out);
+  for (const auto& [experiment, dirs] : done) {
+    if (!std::filesystem::exists(data_path("tools/plot") / (experiment + ".py"))) continue;
+    std::printf("%s figures of %zu finished cell(s):\n", experiment.c_str(), dirs.size());
+    run_plot_script(experiment, dirs, (figures / experiment).string());
+  }
+  return 0;
+}
+
+int cmd_plot(const std::vector<std::string>& run_dirs, const std::string& out) {
+  if (run_dirs.size() == 1 && experiments::is_sweep_dir(run_dirs[0])) return plot_sweep(run_dirs[0], out);
   std::string experiment;
   for (const auto& dir : run_dirs) {
-    const auto config_file = std::filesystem::path(dir) / "config.yaml";
-    if (!std::filesystem::exists(config_file)) throw BadInput("'" + dir + "' is not a run directory (no config.yaml)");
-    const YAML::Node config = YAML::Load(read_file(config_file));
-    const std::string name = config["experiment"] ? config["experiment"].Scalar() : "fit-model";
+    const std::string name = run_experiment_name(dir);
     if (!experiment.empty() && name != experiment)
       throw BadInput("plot: '" + dir + "' is a " + name + " run, the others are " + experiment + " runs");
     experiment = name;
@@ -294,8 +320,11 @@ int main(int argc, char** argv) {
   std::vector<std::string> plot_dirs;
   std::string plot_out;
   auto* plot_cmd = app.add_subcommand(
-      "plot", "Draw an experiment's figures (PNG and PDF) from one or more of its run directories (several: seeds)");
-  plot_cmd->add_option("run_dirs", plot_dirs, "Run directories of one experiment")->required();
+      "plot",
+      "Draw an experiment's figures (PNG and PDF) and claims from one or more of its run directories (several: "
+      "seeds). Given a sweep directory: its summary.csv, curves.csv and figures, then each experiment's own figures "
+      "over the finished cells in <figures>/<experiment>/");
+  plot_cmd->add_option("run_dirs", plot_dirs, "Run directories of one experiment, or one sweep directory")->required();
   plot_cmd->add_option("--out", plot_out, "Figure directory (default <first run dir>/figures)");
 
   SweepArgs sweep;

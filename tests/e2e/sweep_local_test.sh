@@ -159,7 +159,8 @@ cmp -s "$tmp/twin0.status" "$twin/cells/000-seed-0/sweep-status" || fail "run-ce
 # Aggregation: summary.csv's row for W1 of the N-ODE's x at t=3, recomputed from the four
 # cells' distribution_match.csv (mean, population std, IQM of 4 = mean of the middle two).
 if "$ndrl" plot "$out" >"$tmp/plot.log" 2>&1; then
-  for f in summary.csv curves.csv figures/curve_w1.png figures/curve_w1.pdf figures/curve_energy.png; do
+  for f in summary.csv curves.csv figures/curve_w1.png figures/curve_w1.pdf figures/curve_energy.png \
+    figures/cartpole-transition/distance.png figures/cartpole-transition/claims.txt; do
     [ -s "$out/$f" ] || fail "$f missing"
   done
   values=$(for c in 000-seed-0 001-seed-1 002-seed-2 003-seed-3; do
@@ -174,6 +175,9 @@ if "$ndrl" plot "$out" >"$tmp/plot.log" 2>&1; then
            r[7] <= r[6] && r[6] <= r[8] && r[7] >= v[1] && r[8] <= v[4]
       if (!ok) { printf "summary row %s, want n=4 mean=%.17g std=%.17g iqm=%.17g\n", row, m, sd, iqm; exit 1 }
     }' || fail "summary.csv does not match the hand computation"
+  # The experiment's own claims, over every finished cell (the four seeds together).
+  head -1 "$out/figures/cartpole-transition/claims.txt" | grep -q "^cartpole-transition: 4 run(s): " ||
+    fail "figures/cartpole-transition/claims.txt: $(head -1 "$out/figures/cartpole-transition/claims.txt")"
   rows=$(($(wc -l <"$out/summary.csv") - 1))
   [ "$rows" -eq 80 ] || fail "summary.csv has $rows rows, want 2 distances x 2 models x 4 dims x 5 times"
 else
