@@ -49,3 +49,14 @@ set_tests_properties(e2e.sweep_local PROPERTIES LABELS "e2e")
 # Starts a single-node Slurm cluster on localhost (root, slurm-wlm and munge); exit 77 = skipped.
 add_test(NAME e2e.sweep_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/sweep_slurm_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
 set_tests_properties(e2e.sweep_slurm PROPERTIES LABELS "e2e" SKIP_RETURN_CODE 77)
+
+# The claim verdicts of the figure scripts, on hand-made curves (Debian's python3, which has
+# numpy and matplotlib, as `ndrl plot` uses).
+if(EXISTS /usr/bin/python3)
+  set(NDRL_TEST_PYTHON /usr/bin/python3)
+else()
+  set(NDRL_TEST_PYTHON python3)
+endif()
+add_test(NAME plot.adaptation_claims
+         COMMAND ${NDRL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot/adaptation_claims_test.py ${CMAKE_SOURCE_DIR}/tools/plot)
+set_tests_properties(plot.adaptation_claims PROPERTIES LABELS "plot")

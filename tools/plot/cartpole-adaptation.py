@@ -5,7 +5,9 @@ runs (seeds) with the std over seeds shaded, one panel per setting; data_efficie
 validation rollout MSE of the augmented model on 2k target transitions beside N-ODEs trained
 from scratch on the same 2k and on far more target data. claims.txt / claims.csv: spec §12 items
 5-8 checked on the mean-over-seeds curves, on the pole lengths each claim names (deterministic
-1.8-3.2, stochastic 2.6-3.8).
+1.8-3.2, stochastic 2.6-3.8). A gap of at most CLOSE (25 of the 500 cap) at one length is a tie:
+"a beats b" needs a never behind by more than that and ahead by more than MARGIN on the mean; a
+decline needs a rank trend and a fitted drop of more than DROP.
 """
 from collections import defaultdict
 import os
@@ -68,12 +70,21 @@ def main():
 
 
 RANGES = {"deterministic": (1.8, 3.2), "stochastic": (2.6, 3.8)}  # the lengths of Fig. 4a and 4b
-CLOSE = 25  # largest mean-return gap (of 500) we call "nearly identical"
+CLOSE = 25  # a gap (of the 500 cap) within which two policies tie at one length
+MARGIN = 5  # "a beats b": ahead by more than 1% of the cap on the mean over the lengths
 DECLINE = -0.5  # a decline is a clear rank trend over the lengths, not one dip in a flat curve
+DROP = 25  # ... and the least-squares line over the lengths falls by more than this
 
 
 def check_claims(args, curves, efficiency):
-    claims = Claims("cartpole-adaptation", args.run_dirs)
+    claims = claims_of(curves, efficiency, args.run_dirs)
+    claims.write(args.out)
+
+
+def claims_of(curves, efficiency, run_dirs):
+    """curves: (setting, policy) -> {L: [per-seed mean returns]}; efficiency: (model, transitions)
+    -> [per-seed validation MSEs]. Returns the Claims on the mean-over-seeds curves."""
+    claims = Claims("cartpole-adaptation", run_dirs)
 
     def curve(setting, policy):  # {L: mean over seeds} on the claim's range
         low, high = RANGES[setting]
@@ -85,11 +96,15 @@ def check_claims(args, curves, efficiency):
         common = [L for L in ca if L in cb]
         if not common:
             return
-        wins = [L for L in common if ca[L] > cb[L]]
-        margin = np.mean([ca[L] - cb[L] for L in common])
-        claims.check(f"{setting}: {NAMES[a]} beats {NAMES[b]} at every L in {RANGES[setting]}",
-                     len(wins) == len(common),
-                     f"at {len(wins)} of {len(common)} lengths, mean margin {margin:+.1f}")
+        gaps = np.array([ca[L] - cb[L] for L in common])
+        ahead, behind = int(np.sum(gaps > CLOSE)), int(np.sum(gaps < -CLOSE))
+        worst = common[int(np.argmin(gaps))]
+        claims.check(f"{setting}: {NAMES[a]} beats {NAMES[b]} over L in {RANGES[setting]} (never behind by more "
+                     f"than {CLOSE}, ahead by more than {MARGIN} on the mean)",
+                     bool(behind == 0 and gaps.mean() > MARGIN),
+                     f"mean margin {gaps.mean():+.1f}; ahead by > {CLOSE} at {ahead}, within {CLOSE} at "
+                     f"{len(common) - ahead - behind}, behind by > {CLOSE} at {behind} of {len(common)} lengths; "
+                     f"smallest margin {gaps.min():+.1f} at L = {worst:g}")
 
     def close(setting, a, b):
         ca, cb = curve(setting, a), curve(setting, b)
@@ -100,6 +115,19 @@ def check_claims(args, curves, efficiency):
         worst = common[int(np.argmax(gaps))]
         claims.check(f"{setting}: {NAMES[a]} and {NAMES[b]} are nearly identical (|gap| <= {CLOSE} at every L)",
                      max(gaps) <= CLOSE, f"mean |gap| {np.mean(gaps):.1f}, largest {max(gaps):.1f} at L = {worst:g}")
+
+    def declines(setting, p):
+        c = curve(setting, p)
+        if len(c) < 3:
+            return
+        lengths, values = np.array(list(c)), np.array(list(c.values()))
+        rho = spearman(lengths, values)
+        drop = -np.polyfit(lengths, values, 1)[0] * (lengths[-1] - lengths[0])
+        trend = "flat: the same return at every length" if np.isnan(rho) else f"rho {rho:+.2f}, fitted drop {drop:.1f}"
+        claims.check(f"{setting}: {NAMES[p]} declines with L (Spearman rank correlation <= {DECLINE}, "
+                     f"fitted drop > {DROP})",
+                     bool(rho <= DECLINE and drop > DROP),
+                     f"{trend}; " + ", ".join(f"{L:g}: {v:.0f}" for L, v in c.items()))
 
     for setting in sorted({s for s, _ in curves}):
         if setting not in RANGES:
@@ -115,13 +143,7 @@ def check_claims(args, curves, efficiency):
         if "ode" in adapted and "ens" in adapted:
             close(setting, "ode", "ens")
         for p in adapted + ["source", "scratch"]:
-            c = curve(setting, p)
-            if len(c) >= 3:
-                rho = spearman(list(c), list(c.values()))
-                trend = "flat: the same return at every length" if np.isnan(rho) else f"rho {rho:+.2f}"
-                claims.check(f"{setting}: {NAMES[p]} declines with L (Spearman rank correlation <= {DECLINE})",
-                             bool(rho <= DECLINE),
-                             f"{trend}; " + ", ".join(f"{L:g}: {v:.0f}" for L, v in c.items()))
+            declines(setting, p)
     det, sto = curve("deterministic", "source"), curve("stochastic", "source")
     common = [L for L in det if L in sto]
     if common:
@@ -135,7 +157,7 @@ def check_claims(args, curves, efficiency):
         claims.check(f"the augmented model on {augmented[0][1]:,} target transitions reaches a validation loss "
                      f"similar to (within 1.5x of) an N-ODE from scratch on {larger[0][1]:,}",
                      bool(a <= 1.5 * l), f"validation rollout MSE (raw units) augmented {a:.3g}, scratch-large {l:.3g}")
-    claims.write(args.out)
+    return claims
 
 
 if __name__ == "__main__":

@@ -1,0 +1,75 @@
+"""The claim verdicts of tools/plot/cartpole-adaptation.py on hand-made curves whose verdicts
+are known: a 1-point lead is a tie, not a win; one length far behind sinks a win; a flat or
+barely falling curve is no decline. Usage: adaptation_claims_test.py TOOLS_PLOT_DIR"""
+import importlib.util
+import os
+import sys
+import unittest
+
+PLOT_DIR = sys.argv.pop(1)
+sys.path.insert(0, PLOT_DIR)
+spec = importlib.util.spec_from_file_location("adaptation", os.path.join(PLOT_DIR, "cartpole-adaptation.py"))
+adaptation = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(adaptation)
+
+DET = [1.8, 2.0, 2.2, 2.4, 2.6, 2.8, 3.0, 3.2]
+
+
+def curves_of(**policies):
+    """policy -> list of returns on DET (one seed), as deterministic-setting curves."""
+    return {("deterministic", p): {L: [v] for L, v in zip(DET, values)} for p, values in policies.items()}
+
+
+def verdicts(curves):
+    claims = adaptation.claims_of(curves, {}, ["run"])
+    return {claim: verdict for claim, verdict, _ in claims.rows}
+
+
+def verdict(curves, start):
+    found = [v for c, v in verdicts(curves).items() if c.startswith(start)]
+    assert len(found) == 1, (start, list(verdicts(curves)))
+    return found[0]
+
+
+class AdaptationClaims(unittest.TestCase):
+    flat = [500.0] * 8
+    falling = [500, 480, 450, 420, 380, 330, 290, 250]  # the paper's picture of the source policy
+    scratch = [200.0] * 8
+
+    def test_a_one_point_lead_is_a_tie(self):
+        c = curves_of(ode=[v + 1 for v in self.falling], source=self.falling, scratch=self.scratch)
+        self.assertEqual(verdict(c, "deterministic: N-ODE adapted beats non-adapted source"), "does not hold")
+        self.assertEqual(verdict(c, "deterministic: N-ODE adapted beats SAC from scratch"), "holds")
+
+    def test_a_clear_lead_holds(self):
+        c = curves_of(ode=self.flat, source=self.falling, scratch=self.scratch)
+        self.assertEqual(verdict(c, "deterministic: N-ODE adapted beats non-adapted source"), "holds")
+
+    def test_one_length_far_behind_is_no_win(self):
+        ode = list(self.flat)
+        ode[4] = 250.0  # 130 behind the source at L = 2.6, ahead everywhere else
+        c = curves_of(ode=ode, source=self.falling, scratch=self.scratch)
+        self.assertEqual(verdict(c, "deterministic: N-ODE adapted beats non-adapted source"), "does not hold")
+
+    def test_declines(self):
+        c = curves_of(ode=self.flat, source=self.falling, scratch=[500, 499, 499, 498, 497, 497, 496, 495])
+        self.assertEqual(verdict(c, "deterministic: non-adapted source declines"), "holds")
+        self.assertEqual(verdict(c, "deterministic: N-ODE adapted declines"), "does not hold")  # flat
+        self.assertEqual(verdict(c, "deterministic: SAC from scratch (2k) declines"), "does not hold")  # 5 of 500
+
+    def test_nearly_identical(self):
+        close = curves_of(ode=self.falling, ens=[v - 20 for v in self.falling], source=self.falling)
+        apart = curves_of(ode=self.falling, ens=[v - 30 for v in self.falling], source=self.falling)
+        self.assertEqual(verdict(close, "deterministic: N-ODE adapted and ensemble adapted"), "holds")
+        self.assertEqual(verdict(apart, "deterministic: N-ODE adapted and ensemble adapted"), "does not hold")
+
+    def test_only_the_claimed_lengths_count(self):
+        # Far behind at L = 1.0 (outside 1.8-3.2) does not matter.
+        c = curves_of(ode=self.flat, source=self.falling)
+        c[("deterministic", "ode")][1.0] = [0.0]
+        c[("deterministic", "source")][1.0] = [500.0]
+        self.assertEqual(verdict(c, "deterministic: N-ODE adapted beats non-adapted source"), "holds")
+
+
+if __name__ == "__main__":
+    unittest.main()
