@@ -70,6 +70,21 @@ class AdaptationClaims(unittest.TestCase):
         c[("deterministic", "source")][1.0] = [500.0]
         self.assertEqual(verdict(c, "deterministic: N-ODE adapted beats non-adapted source"), "holds")
 
+    def test_data_efficiency_is_judged_per_setting(self):
+        # Pooled, the two settings would average to 2.65e-3 against 1.7e-3 (within 1.5x).
+        efficiency = {("deterministic", "augmented", 2000): [2.5e-4], ("deterministic", "scratch-large", 512000): [4e-5],
+                      ("stochastic", "augmented", 2000): [5e-3], ("stochastic", "scratch-large", 512000): [3.4e-3]}
+        claims = adaptation.claims_of(curves_of(ode=self.flat, source=self.falling), efficiency, ["a", "b"])
+        got = {c.split(":")[0]: v for c, v, _ in claims.rows if "augmented model" in c}
+        self.assertEqual(got, {"deterministic": "does not hold", "stochastic": "holds"})
+
+    def test_robustness_at_the_cap_is_a_tie(self):
+        det = curves_of(source=[500, 499, 498, 497, 497, 496, 496, 495])
+        sto = {("stochastic", "source"): {L: [500.0] for L in (2.6, 2.8, 3.0, 3.2, 3.4, 3.6, 3.8)}}
+        claims = adaptation.claims_of({**det, **sto}, {}, ["a", "b"])
+        got = [v for c, v, _ in claims.rows if c.startswith("the stochastic source policy is more robust")]
+        self.assertEqual(got, ["does not hold"])
+
 
 if __name__ == "__main__":
     unittest.main()

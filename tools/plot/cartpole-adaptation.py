@@ -25,14 +25,20 @@ def main():
     args = parse_args(__doc__)
     # (setting, policy) -> pole length -> [per-seed mean returns]
     curves = defaultdict(lambda: defaultdict(list))
-    efficiency = defaultdict(list)
+    efficiency = defaultdict(list)  # (setting, model, train transitions) -> [per-seed raw MSEs]
+    runs_of = defaultdict(int)  # setting -> runs (seeds)
     for run in args.run_dirs:
-        for r in read_csv(os.path.join(run, "adaptation.csv")):
+        rows = read_csv(os.path.join(run, "adaptation.csv"))
+        settings = {r["setting"] for r in rows}
+        for r in rows:
             curves[(r["setting"], r["policy"])][float(r["pole_length"])].append(float(r["mean_return"]))
+        for setting in settings:
+            runs_of[setting] += 1
         path = os.path.join(run, "data_efficiency.csv")
-        if os.path.exists(path):
+        if os.path.exists(path) and len(settings) == 1:
             for r in read_csv(path):
-                efficiency[(r["model"], int(r["train_transitions"]))].append(float(r["val_mse_raw"]))
+                efficiency[(next(iter(settings)), r["model"], int(r["train_transitions"]))].append(
+                    float(r["val_mse_raw"]))
 
     settings = sorted({s for s, _ in curves})
     fig, axes = plt.subplots(1, len(settings), figsize=(6.2 * len(settings), 3.8), squeeze=False)
@@ -49,22 +55,27 @@ def main():
         ax.set_xlabel("target pole length L (source L = 1)")
         ax.set_ylabel("mean return (cap 500)")
         ax.set_ylim(0, 520)
-        ax.set_title(f"{setting} CartPole, {len(args.run_dirs)} seed(s)")
+        ax.set_title(f"{setting} CartPole, {runs_of[setting]} seed(s)")
         ax.legend(fontsize=8)
     save(fig, args.out, "adaptation")
 
-    if efficiency:
-        keys = sorted(efficiency, key=lambda k: (k[0] != "augmented", k[1]))
-        fig, ax = plt.subplots(figsize=(5.5, 3.4))
-        values = [np.mean(efficiency[k]) for k in keys]
-        errors = [np.std(efficiency[k]) for k in keys]
-        ax.bar(range(len(keys)), values, yerr=errors, color=["tab:blue" if k[0] == "augmented" else "0.6" for k in keys],
-               capsize=4)
-        ax.set_xticks(range(len(keys)))
-        ax.set_xticklabels([f"{m}\n{n:,} transitions" for m, n in keys], fontsize=8)
-        ax.set_ylabel("validation rollout MSE (raw units)")
-        ax.set_yscale("log")
-        ax.set_title("data efficiency of the augmented target model")
+    eff_settings = sorted({k[0] for k in efficiency})
+    if eff_settings:
+        fig, axes = plt.subplots(1, len(eff_settings), figsize=(5.5 * len(eff_settings), 3.4), squeeze=False)
+        for ax, setting in zip(axes[0], eff_settings):
+            keys = sorted((k for k in efficiency if k[0] == setting), key=lambda k: (k[1] != "augmented", k[2]))
+            values = [np.mean(efficiency[k]) for k in keys]
+            errors = [np.std(efficiency[k]) for k in keys]
+            for i, (k, v, e) in enumerate(zip(keys, values, errors)):  # points: bars mislead on a log axis
+                ax.errorbar([i], [v], yerr=[[min(e, 0.9 * v)], [e]], fmt="o", ms=7, capsize=4,
+                            color="tab:blue" if k[1] == "augmented" else "0.4")
+            ax.set_xticks(range(len(keys)))
+            ax.set_xticklabels([f"{m}\n{n:,} transitions" for _, m, n in keys], fontsize=8)
+            ax.set_ylabel("validation rollout MSE (raw units)")
+            ax.set_yscale("log")
+            ax.set_xlim(-0.5, len(keys) - 0.5)
+            ax.set_title(f"{setting}: the augmented target model, {len(efficiency[keys[0]])} seed(s)", fontsize=9)
+        fig.tight_layout()
         save(fig, args.out, "data_efficiency")
     check_claims(args, curves, efficiency)
 
@@ -82,8 +93,8 @@ def check_claims(args, curves, efficiency):
 
 
 def claims_of(curves, efficiency, run_dirs):
-    """curves: (setting, policy) -> {L: [per-seed mean returns]}; efficiency: (model, transitions)
-    -> [per-seed validation MSEs]. Returns the Claims on the mean-over-seeds curves."""
+    """curves: (setting, policy) -> {L: [per-seed mean returns]}; efficiency: (setting, model,
+    transitions) -> [per-seed validation MSEs]. Returns the Claims on the mean-over-seeds curves."""
     claims = Claims("cartpole-adaptation", run_dirs)
 
     def curve(setting, policy):  # {L: mean over seeds} on the claim's range
@@ -147,16 +158,21 @@ def claims_of(curves, efficiency, run_dirs):
     det, sto = curve("deterministic", "source"), curve("stochastic", "source")
     common = [L for L in det if L in sto]
     if common:
-        claims.check("the stochastic source policy is more robust to longer poles than the deterministic one",
-                     all(sto[L] > det[L] for L in common),
+        gaps = np.array([sto[L] - det[L] for L in common])
+        claims.check(f"the stochastic source policy is more robust to longer poles than the deterministic one "
+                     f"(never behind by more than {CLOSE}, ahead by more than {MARGIN} on the mean)",
+                     bool(gaps.min() >= -CLOSE and gaps.mean() > MARGIN),
+                     f"mean margin {gaps.mean():+.1f}; " +
                      ", ".join(f"L {L:g}: stoch {sto[L]:.0f} det {det[L]:.0f}" for L in common))
-    augmented = [k for k in efficiency if k[0] == "augmented"]
-    larger = [k for k in efficiency if k[0] == "scratch-large"]
-    if augmented and larger:
-        a, l = np.mean(efficiency[augmented[0]]), np.mean(efficiency[larger[0]])
-        claims.check(f"the augmented model on {augmented[0][1]:,} target transitions reaches a validation loss "
-                     f"similar to (within 1.5x of) an N-ODE from scratch on {larger[0][1]:,}",
-                     bool(a <= 1.5 * l), f"validation rollout MSE (raw units) augmented {a:.3g}, scratch-large {l:.3g}")
+    for setting in sorted({k[0] for k in efficiency}):
+        augmented = [k for k in efficiency if k[:2] == (setting, "augmented")]
+        larger = [k for k in efficiency if k[:2] == (setting, "scratch-large")]
+        if augmented and larger:
+            a, l = np.mean(efficiency[augmented[0]]), np.mean(efficiency[larger[0]])
+            claims.check(f"{setting}: the augmented model on {augmented[0][2]:,} target transitions reaches a validation "
+                         f"loss similar to (within 1.5x of) an N-ODE from scratch on {larger[0][2]:,}",
+                         bool(a <= 1.5 * l),
+                         f"validation rollout MSE (raw units) augmented {a:.3g}, scratch-large {l:.3g}")
     return claims
 
 

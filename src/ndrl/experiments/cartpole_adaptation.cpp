@@ -190,8 +190,13 @@ class Adaptation {
     const auto report = train::train_wgan(*sde, critic, g_opt, d_opt,
                                           train::reshuffled_batches(train::to_model(d.train, d.stats), gen), iterations,
                                           c_.remap_wgan, gen, &metrics, cell + "/gan");
-    logger()->info("{}: remap {} WGAN-GP iterations, W {:.5g}", cell, report.iterations, report.w_distance);
     freeze(*m);
+    // The adapted drift alone on the target validation windows: the number the ODE remap's
+    // "validation" reports, so a remap the adversarial fit has spoiled shows in the log.
+    const auto [val_mse, val_mse_raw] = rollout_errors(*m, d.val);
+    metrics.add(report.iterations, cell + "/remap", "drift_val_rollout_mse", val_mse);
+    logger()->info("{}: remap {} WGAN-GP iterations, W {:.5g}, drift validation rollout MSE {:.5g} (raw units {:.5g})",
+                   cell, report.iterations, report.w_distance, val_mse, val_mse_raw);
     return m;
   }
 
