@@ -29,15 +29,15 @@ def main():
     runs_of = defaultdict(int)  # setting -> runs (seeds)
     for run in args.run_dirs:
         rows = read_csv(os.path.join(run, "adaptation.csv"))
-        settings = {r["setting"] for r in rows}
+        run_settings = {r["setting"] for r in rows}  # one per run
         for r in rows:
             curves[(r["setting"], r["policy"])][float(r["pole_length"])].append(float(r["mean_return"]))
-        for setting in settings:
+        for setting in run_settings:
             runs_of[setting] += 1
         path = os.path.join(run, "data_efficiency.csv")
-        if os.path.exists(path) and len(settings) == 1:
+        if os.path.exists(path) and len(run_settings) == 1:
             for r in read_csv(path):
-                efficiency[(next(iter(settings)), r["model"], int(r["train_transitions"]))].append(
+                efficiency[(next(iter(run_settings)), r["model"], int(r["train_transitions"]))].append(
                     float(r["val_mse_raw"]))
 
     settings = sorted({s for s, _ in curves})
@@ -77,7 +77,7 @@ def main():
             ax.set_title(f"{setting}: the augmented target model, {len(efficiency[keys[0]])} seed(s)", fontsize=9)
         fig.tight_layout()
         save(fig, args.out, "data_efficiency")
-    check_claims(args, curves, efficiency)
+    claims_of(curves, efficiency, args.run_dirs).write(args.out)
 
 
 RANGES = {"deterministic": (1.8, 3.2), "stochastic": (2.6, 3.8)}  # the lengths of Fig. 4a and 4b
@@ -87,15 +87,14 @@ DECLINE = -0.5  # a decline is a clear rank trend over the lengths, not one dip 
 DROP = 25  # ... and the least-squares line over the lengths falls by more than this
 
 
-def check_claims(args, curves, efficiency):
-    claims = claims_of(curves, efficiency, args.run_dirs)
-    claims.write(args.out)
-
-
 def claims_of(curves, efficiency, run_dirs):
     """curves: (setting, policy) -> {L: [per-seed mean returns]}; efficiency: (setting, model,
     transitions) -> [per-seed validation MSEs]. Returns the Claims on the mean-over-seeds curves."""
     claims = Claims("cartpole-adaptation", run_dirs)
+    lead_rule = f"never behind by more than {CLOSE}, ahead by more than {MARGIN} on the mean"
+
+    def leads(gaps):  # the per-length gaps a - b: does a beat b?
+        return bool(gaps.min() >= -CLOSE and gaps.mean() > MARGIN)
 
     def curve(setting, policy):  # {L: mean over seeds} on the claim's range
         low, high = RANGES[setting]
@@ -110,9 +109,7 @@ def claims_of(curves, efficiency, run_dirs):
         gaps = np.array([ca[L] - cb[L] for L in common])
         ahead, behind = int(np.sum(gaps > CLOSE)), int(np.sum(gaps < -CLOSE))
         worst = common[int(np.argmin(gaps))]
-        claims.check(f"{setting}: {NAMES[a]} beats {NAMES[b]} over L in {RANGES[setting]} (never behind by more "
-                     f"than {CLOSE}, ahead by more than {MARGIN} on the mean)",
-                     bool(behind == 0 and gaps.mean() > MARGIN),
+        claims.check(f"{setting}: {NAMES[a]} beats {NAMES[b]} over L in {RANGES[setting]} ({lead_rule})", leads(gaps),
                      f"mean margin {gaps.mean():+.1f}; ahead by > {CLOSE} at {ahead}, within {CLOSE} at "
                      f"{len(common) - ahead - behind}, behind by > {CLOSE} at {behind} of {len(common)} lengths; "
                      f"smallest margin {gaps.min():+.1f} at L = {worst:g}")
@@ -160,8 +157,7 @@ def claims_of(curves, efficiency, run_dirs):
     if common:
         gaps = np.array([sto[L] - det[L] for L in common])
         claims.check(f"the stochastic source policy is more robust to longer poles than the deterministic one "
-                     f"(never behind by more than {CLOSE}, ahead by more than {MARGIN} on the mean)",
-                     bool(gaps.min() >= -CLOSE and gaps.mean() > MARGIN),
+                     f"({lead_rule})", leads(gaps),
                      f"mean margin {gaps.mean():+.1f}; " +
                      ", ".join(f"L {L:g}: stoch {sto[L]:.0f} det {det[L]:.0f}" for L in common))
     for setting in sorted({k[0] for k in efficiency}):
