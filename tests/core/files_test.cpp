@@ -52,6 +52,21 @@ TEST_F(RunDirTest, SameConfigResumesAndOtherConfigIsRefused) {
   EXPECT_EQ(read_file(first.file("config.yaml")), "seed: 1\n");  // nothing overwritten
 }
 
+// A directory from an older build lacks a key added since: it resumes when that key holds its
+// default here, and is refused when the new run sets it otherwise.
+TEST_F(RunDirTest, OlderConfigResumesWhenNewKeysHoldTheirDefaults) {
+  RunDir::open(dir_ / "run", "seed: 1\n");
+  // This build's resolution: the existing text plus the new key's default.
+  const RunDir::Reresolve reresolve = [](const std::string& existing) { return existing + "select: last\n"; };
+  EXPECT_TRUE(RunDir::open(dir_ / "run", "seed: 1\nselect: last\n", reresolve).resumed());
+  EXPECT_EQ(read_file(dir_ / "run" / "config.yaml"), "seed: 1\n");  // left as it was
+  EXPECT_THROW(RunDir::open(dir_ / "run", "seed: 1\nselect: best\n", reresolve), BadInput);
+  EXPECT_THROW(RunDir::open(dir_ / "run", "seed: 1\nselect: last\n"), BadInput);  // no reresolve: strict
+  // An existing config this build cannot read is another run, not an error of its own.
+  const RunDir::Reresolve unreadable = [](const std::string&) -> std::string { throw BadInput("field 'x' unknown"); };
+  EXPECT_THROW(RunDir::open(dir_ / "run", "seed: 1\nselect: last\n", unreadable), BadInput);
+}
+
 TEST(DataPath, FindsShippedAssetsFromTheExecutable) {
   EXPECT_TRUE(fs::is_directory(data_path("assets/mjcf")));
   EXPECT_THROW(data_path("assets/does-not-exist"), Error);

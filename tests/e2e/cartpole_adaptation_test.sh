@@ -34,6 +34,8 @@ de=$(($(wc -l <"$tmp/run/data_efficiency.csv") - 1))
 grep -q ",scratch-large,150,3000," "$tmp/run/data_efficiency.csv" || fail "scratch-large is not 150 windows x 20"
 grep -q "L=2.4/sde/gan" "$tmp/run/metrics.csv" || fail "metrics.csv lacks the SDE remap's GAN losses"
 grep -q "L=2.4/ens/inverse,loss" "$tmp/run/metrics.csv" || fail "metrics.csv lacks the inverse-model loss"
+grep -q "^5,L=2.4/sde/remap,train_drift_rollout_mse," "$tmp/run/metrics.csv" ||
+  fail "metrics.csv lacks the SDE remap's drift error after its 5 WGAN iterations"
 
 # Resume: a rerun trains nothing; a lost cell is recomputed to the same numbers.
 cp "$tmp/run/adaptation.csv" "$tmp/first.csv"
@@ -43,6 +45,14 @@ grep -q "reusing the source policy" "$tmp/run/log.txt" || fail "the rerun traine
 [ "$(grep -c 'L=2.4/ode: inverse model' "$tmp/run/log.txt")" -eq 2 ] || fail "the lost cell was not recomputed once"
 [ "$(grep -c 'L=1/ode: inverse model' "$tmp/run/log.txt")" -eq 1 ] || fail "a finished cell was recomputed"
 cmp -s "$tmp/first.csv" "$tmp/run/adaptation.csv" || fail "the resumed run changed the results"
+# A run directory from a build before target_stats existed resumes (this run leaves it at its
+# default) and its config.yaml is left as it was.
+grep -v "^target_stats:" "$tmp/run/config.yaml" >"$tmp/older.yaml"
+cmp -s "$tmp/older.yaml" "$tmp/run/config.yaml" && fail "config.yaml has no target_stats line to drop"
+cp "$tmp/older.yaml" "$tmp/run/config.yaml"
+"$ndrl" run "$cfg" --out "$tmp/run" "${args[@]}" >"$tmp/log2b" 2>&1 || { fail "resume of an older config:"; cat "$tmp/log2b"; }
+cmp -s "$tmp/older.yaml" "$tmp/run/config.yaml" || fail "the older config.yaml was rewritten"
+cmp -s "$tmp/first.csv" "$tmp/run/adaptation.csv" || fail "the resume of an older config changed the results"
 # Another config in the same directory is refused.
 "$ndrl" run "$cfg" --out "$tmp/run" "${args[@]}" eval_episodes=31 >"$tmp/log3" 2>&1
 [ $? -eq 2 ] || fail "a different config in the same run directory was not refused with status 2"

@@ -115,6 +115,24 @@ std::string ConfigWriter::format_number(double value) {
   return text;
 }
 
+YAML::Node ConfigWriter::canonical_node(const YAML::Node& node) {
+  if (node.IsMap()) {
+    YAML::Node out(YAML::NodeType::Map);
+    if (node.size() == 0) return out;
+    out.SetStyle(node.Style());
+    for (const auto& kv : node) out[YAML::Clone(kv.first)] = canonical_node(kv.second);
+    return out;
+  }
+  if (node.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    if (node.size() == 0) return out;
+    out.SetStyle(node.Style());
+    for (const auto& item : node) out.push_back(canonical_node(item));
+    return out;
+  }
+  return YAML::Clone(node);
+}
+
 std::string yaml_text(const YAML::Node& node) {
   YAML::Emitter out;
   out << node;

@@ -165,7 +165,7 @@ class ConfigWriter {
     if constexpr (detail::is_section<T>::value) {
       return to_yaml(value);
     } else if constexpr (std::is_same_v<T, YAML::Node>) {
-      return value && value.IsMap() ? YAML::Clone(value) : YAML::Node(YAML::NodeType::Map);
+      return value && value.IsMap() ? canonical_node(value) : YAML::Node(YAML::NodeType::Map);
     } else if constexpr (std::is_floating_point_v<T>) {
       return YAML::Node(format_number(static_cast<double>(value)));
     } else if constexpr (std::is_arithmetic_v<T> || std::is_same_v<T, std::string>) {
@@ -179,12 +179,22 @@ class ConfigWriter {
   }
   // Shortest text that reads back to the same double.
   static std::string format_number(double value);
+  // A deep copy whose empty maps and sequences are fresh nodes: an empty block map is written
+  // "{}", which reads back as a flow map written differently, so config.yaml would not read
+  // back to its own text without this.
+  static YAML::Node canonical_node(const YAML::Node& node);
 
   YAML::Node& node_;
 };
 
 // Emits a YAML node as text with a stable key order (insertion order) and format.
 std::string yaml_text(const YAML::Node& node);
+
+// A resolved config as its run directory's config.yaml holds it.
+template <class T>
+std::string resolved_yaml_text(const T& config) {
+  return yaml_text(ConfigWriter::to_yaml(config));
+}
 
 // validate() helpers: each throws BadInput "field 'p.k' = v: <allowed>".
 template <class T>

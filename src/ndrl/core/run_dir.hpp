@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace ndrl {
@@ -11,7 +12,13 @@ class RunDir {
   // Creates `path` (and checkpoints/) and writes config.yaml, or reopens a directory that
   // holds the very same resolved config (a resume). A directory holding another config is
   // refused with BadInput, naming the first differing line, so two runs never mix.
-  static RunDir open(const std::filesystem::path& path, const std::string& resolved_config_yaml);
+  // `reresolve`, when given, resolves a config.yaml text as this build would (defaults for the
+  // keys it lacks): a directory written by an older build, whose config.yaml lacks options added
+  // since, resumes when its text re-resolves to `resolved_config_yaml`, i.e. when the new options
+  // hold their defaults. Its config.yaml is left as it is.
+  using Reresolve = std::function<std::string(const std::string& existing_yaml)>;
+  static RunDir open(const std::filesystem::path& path, const std::string& resolved_config_yaml,
+                     const Reresolve& reresolve = {});
 
   const std::filesystem::path& path() const { return path_; }
   std::filesystem::path file(const std::string& name) const { return path_ / name; }

@@ -17,6 +17,7 @@
 #include "ndrl/core/run_dir.hpp"
 #include "ndrl/dynamics/critic.hpp"
 #include "ndrl/envs/registry.hpp"
+#include "ndrl/experiments/registry.hpp"
 #include "ndrl/nn/checkpoint.hpp"
 #include "ndrl/nn/init.hpp"
 #include "ndrl/train/windows.hpp"
@@ -92,6 +93,9 @@ TransitionFn deterministic_step(std::shared_ptr<dynamics::NeuralOde> model) {
     return st.obs_from_model(model->next(st.obs_to_model(obs), st.act_to_model(action)));
   };
 }
+
+// WGAN-GP iterations between the SDE-drift remap's logged training rollout errors.
+constexpr int kDriftTraceEvery = 200;
 
 void freeze(torch::nn::Module& m) {
   for (auto& p : m.parameters()) p.requires_grad_(false);
@@ -187,9 +191,15 @@ class Adaptation {
     torch::optim::Adam d_opt(critic->parameters(), torch::optim::AdamOptions(c_.remap_wgan.critic_lr).betas(betas));
     const int iterations = c_.fit.max_updates > 0 ? std::min(c_.remap_wgan.iterations, c_.fit.max_updates)
                                                   : c_.remap_wgan.iterations;
+    // The adapted drift's rollout MSE on the training windows along the fit (no random draws,
+    // so the WGAN's trajectory is unchanged): shows when an adversarial fit spoils the drift.
+    const auto trace = [&](int done) {
+      if (done % kDriftTraceEvery == 0 || done == iterations)
+        metrics.add(done, cell + "/remap", "train_drift_rollout_mse", rollout_errors(*m, d.train).first);
+    };
     const auto report = train::train_wgan(*sde, critic, g_opt, d_opt,
                                           train::reshuffled_batches(train::to_model(d.train, d.stats), gen), iterations,
-                                          c_.remap_wgan, gen, &metrics, cell + "/gan");
+                                          c_.remap_wgan, gen, &metrics, cell + "/gan", 0, 10, trace);
     freeze(*m);
     // The adapted drift alone on the target validation windows: the number the ODE remap's
     // "validation" reports, so a remap the adversarial fit has spoiled shows in the log.
@@ -395,7 +405,7 @@ CartpoleAdaptationConfig resolve_cartpole_adaptation_config(const YAML::Node& ya
 
 void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::filesystem::path& out) {
   c.validate();
-  const RunDir dir = RunDir::open(out, yaml_text(ConfigWriter::to_yaml(c)));
+  const RunDir dir = RunDir::open(out, resolved_yaml_text(c), config_reresolver("cartpole-adaptation"));
   log_to_file(dir.file("log.txt"));
   auto log = logger();
   log->info("cartpole-adaptation ({}) from {} to {} at {} pole lengths (seed {}) into {}", c.setting, c.fit.env,

@@ -12,6 +12,7 @@
 #include "ndrl/core/run_dir.hpp"
 #include "ndrl/dynamics/learned_env.hpp"
 #include "ndrl/envs/registry.hpp"
+#include "ndrl/experiments/registry.hpp"
 
 namespace ndrl::experiments {
 
@@ -38,7 +39,7 @@ CartpolePolicyInModelConfig resolve_cartpole_policy_in_model_config(const YAML::
 
 void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const std::filesystem::path& out) {
   c.validate();
-  const RunDir dir = RunDir::open(out, yaml_text(ConfigWriter::to_yaml(c)));
+  const RunDir dir = RunDir::open(out, resolved_yaml_text(c), config_reresolver("cartpole-policy-in-model"));
   log_to_file(dir.file("log.txt"));
   auto log = logger();
   log->info("cartpole-policy-in-model on {} (seed {}) into {}", c.fit.env, c.fit.seed, out.string());

@@ -10,6 +10,7 @@
 #include "ndrl/core/run_dir.hpp"
 #include "ndrl/core/stats.hpp"
 #include "ndrl/envs/registry.hpp"
+#include "ndrl/experiments/registry.hpp"
 #include "ndrl/nn/init.hpp"
 #include "ndrl/train/windows.hpp"
 
@@ -39,7 +40,7 @@ CartpoleTransitionConfig resolve_cartpole_transition_config(const YAML::Node& ya
 
 void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::filesystem::path& out) {
   c.validate();
-  const RunDir dir = RunDir::open(out, yaml_text(ConfigWriter::to_yaml(c)));
+  const RunDir dir = RunDir::open(out, resolved_yaml_text(c), config_reresolver("cartpole-transition"));
   log_to_file(dir.file("log.txt"));
   auto log = logger();
   log->info("cartpole-transition on {} (seed {}) into {}", c.fit.env, c.fit.seed, out.string());

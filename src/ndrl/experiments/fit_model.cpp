@@ -10,6 +10,7 @@
 #include "ndrl/core/run_dir.hpp"
 #include "ndrl/envs/registry.hpp"
 #include "ndrl/envs/rollout.hpp"
+#include "ndrl/experiments/registry.hpp"
 #include "ndrl/nn/checkpoint.hpp"
 #include "ndrl/nn/init.hpp"
 #include "ndrl/nn/normalizer.hpp"
@@ -307,7 +308,7 @@ void fit_or_load(FittedModels& models, envs::Env& env, const std::filesystem::pa
 
 void run_fit_model(const FitModelConfig& c, const std::filesystem::path& out) {
   c.validate();
-  const RunDir dir = RunDir::open(out, yaml_text(ConfigWriter::to_yaml(c)));
+  const RunDir dir = RunDir::open(out, resolved_yaml_text(c), config_reresolver("fit-model"));
   log_to_file(dir.file("log.txt"));
   logger()->info("fit-model: {} model on {} ({} protocol), seed {}, run directory {}", c.model, c.env, c.protocol,
                  c.seed, out.string());

@@ -16,6 +16,7 @@
 #include "ndrl/core/run_dir.hpp"
 #include "ndrl/core/torch_runtime.hpp"
 #include "ndrl/envs/registry.hpp"
+#include "ndrl/experiments/registry.hpp"
 #include "ndrl/nn/checkpoint.hpp"
 #include "ndrl/nn/init.hpp"
 #include "ndrl/nn/normalizer.hpp"
@@ -484,7 +485,7 @@ class PlanningRun {
 
 void run_mujoco_planning(const MujocoPlanningConfig& c, const std::filesystem::path& out) {
   c.validate();
-  const RunDir dir = RunDir::open(out, yaml_text(ConfigWriter::to_yaml(c)));
+  const RunDir dir = RunDir::open(out, resolved_yaml_text(c), config_reresolver("mujoco-planning"));
   log_to_file(dir.file("log.txt"));
   if (c.threads != "auto") configure_runtime(resolve_threads(c.threads));
   logger()->info("mujoco-planning: {} on {} (seed {}, {} epochs of {} steps) into {}", c.method, c.fit.env, c.fit.seed,

@@ -61,6 +61,28 @@ PreparedRun prepare_experiment(const Config& config, const std::string& out) {
   throw_unknown_name("experiment", name, experiment_names());
 }
 
+std::string resolved_config_text(const YAML::Node& root) {
+  const std::string name = root["experiment"] && root["experiment"].IsScalar() ? root["experiment"].Scalar() : "";
+  if (name == "cartpole-transition") return resolved_yaml_text(resolve_cartpole_transition_config(root));
+  if (name == "cartpole-policy-in-model") return resolved_yaml_text(resolve_cartpole_policy_in_model_config(root));
+  if (name == "cartpole-adaptation") return resolved_yaml_text(resolve_cartpole_adaptation_config(root));
+  if (name == "mujoco-planning") return resolved_yaml_text(resolve_mujoco_planning_config(root));
+  if (name == "fit-model") {
+    YAML::Node rest = YAML::Clone(root);
+    rest.remove("experiment");
+    return resolved_yaml_text(resolve_fit_model_config(rest));
+  }
+  throw_unknown_name("experiment", name, experiment_names());
+}
+
+RunDir::Reresolve config_reresolver(const std::string& experiment) {
+  return [experiment](const std::string& existing) {
+    YAML::Node root = YAML::Load(existing);
+    if (!root["experiment"]) root["experiment"] = experiment;
+    return resolved_config_text(root);
+  };
+}
+
 std::filesystem::path run_experiment(const Config& config, const std::string& out) {
   const PreparedRun prepared = prepare_experiment(config, out);
   prepared.run();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ndrl/core/config.hpp"
+#include "ndrl/core/run_dir.hpp"
 
 namespace ndrl::experiments {
 
@@ -22,6 +23,14 @@ struct PreparedRun {
 // Resolves and validates the config without writing anything: bad input is thrown here, so a
 // sweep can check every cell before it starts one.
 PreparedRun prepare_experiment(const Config& config, const std::string& out);
+
+// The resolved config (a run directory's config.yaml text) of a config whose `experiment:` key
+// names its experiment. Throws BadInput as prepare_experiment does.
+std::string resolved_config_text(const YAML::Node& root);
+
+// RunDir::open's reresolve for `experiment`'s run directories: a config.yaml text, resolved as
+// this build does (fit-model's config.yaml carries no `experiment:` key; it is implied).
+RunDir::Reresolve config_reresolver(const std::string& experiment);
 
 // prepare_experiment, then run. Returns the run directory.
 std::filesystem::path run_experiment(const Config& config, const std::string& out);

@@ -46,7 +46,7 @@ BatchSource random_batches(WindowSet windows, at::Generator& gen) {
 WganReport train_wgan(dynamics::TransitionModel& model, dynamics::WganCritic& critic, torch::optim::Adam& generator_opt,
                       torch::optim::Adam& critic_opt, const BatchSource& source, int iterations, const WganConfig& config,
                       at::Generator& gen, MetricsLog* metrics, const std::string& phase, std::int64_t step_offset,
-                      int log_every) {
+                      int log_every, const std::function<void(int)>& after_iteration) {
   WganReport report;
   for (int it = 0; it < iterations; ++it) {
     WindowSet batch;
@@ -88,6 +88,7 @@ WganReport train_wgan(dynamics::TransitionModel& model, dynamics::WganCritic& cr
       metrics->add(step, phase, "gp", report.gradient_penalty);
       metrics->add(step, phase, "w_distance", report.w_distance);
     }
+    if (after_iteration) after_iteration(it + 1);
   }
   return report;
 }

@@ -60,9 +60,10 @@ BatchSource random_batches(WindowSet windows, at::Generator& gen);
 // Fakes are the model's rollouts from the real o_0 under the real actions. Only the
 // parameters held by `generator_opt` change; freezing the drift is the caller's job. Logs
 // critic_loss, generator_loss, gp and w_distance (= critic loss - GP) every `log_every`.
+// `after_iteration`, when set, is called with the number of iterations done after each one.
 WganReport train_wgan(dynamics::TransitionModel& model, dynamics::WganCritic& critic, torch::optim::Adam& generator_opt,
                       torch::optim::Adam& critic_opt, const BatchSource& source, int iterations, const WganConfig& config,
                       at::Generator& gen, MetricsLog* metrics, const std::string& phase, std::int64_t step_offset = 0,
-                      int log_every = 10);
+                      int log_every = 10, const std::function<void(int)>& after_iteration = {});
 
 }  // namespace ndrl::train
