@@ -64,7 +64,12 @@ TEST_F(RunDirTest, OlderConfigResumesWhenNewKeysHoldTheirDefaults) {
   EXPECT_THROW(RunDir::open(dir_ / "run", "seed: 1\nselect: last\n"), BadInput);  // no reresolve: strict
   // An existing config this build cannot read is another run, not an error of its own.
   const RunDir::Reresolve unreadable = [](const std::string&) -> std::string { throw BadInput("field 'x' unknown"); };
-  EXPECT_THROW(RunDir::open(dir_ / "run", "seed: 1\nselect: last\n", unreadable), BadInput);
+  try {
+    RunDir::open(dir_ / "run", "seed: 1\nselect: last\n", unreadable);
+    FAIL() << "an unreadable existing config must be refused";
+  } catch (const BadInput& e) {
+    EXPECT_NE(std::string(e.what()).find("holds another config"), std::string::npos) << e.what();
+  }
 }
 
 TEST(DataPath, FindsShippedAssetsFromTheExecutable) {
