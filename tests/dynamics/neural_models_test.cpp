@@ -86,7 +86,11 @@ TEST(NeuralModels, NeuralOdeLearnsAControlledLinearSystem) {
 
 // A 1-D Ornstein-Uhlenbeck process ds = -theta s dt + sigma dW observed every dt: the N-ODE
 // fitted first learns the mean flow, the WGAN-GP then fits the diffusion. Sampled paths must
-// reach the stationary std sigma / sqrt(2 theta) within 15%; the ODE alone has no spread.
+// have the exact std after 1 s (the training windows' span) and reach the stationary std
+// sigma / sqrt(2 theta), both within 15%; the ODE alone has no spread. Every weight comes from
+// the test's generators. Over 10 seed triples this set-up gave stationary std / exact in
+// 0.89-1.08; with a generator learning rate of 8e-4 (4x the critic's) and 15 drift epochs the
+// final iterate ranged 0.96-1.34.
 TEST(NeuralModels, NeuralSdeLearnsTheOuDiffusionByWganGp) {
   const double theta = 1.0, sigma = 0.8, dt = 0.1;
   const double stationary = sigma / std::sqrt(2 * theta);  // 0.566
@@ -108,7 +112,7 @@ TEST(NeuralModels, NeuralSdeLearnsTheOuDiffusionByWganGp) {
   auto ode = make_ode(1, 1, dt, ode_config, 22);
   torch::optim::Adam ode_opt(ode->parameters(), torch::optim::AdamOptions(3e-3));
   train::FitConfig fit;
-  fit.max_epochs = 15;
+  fit.max_epochs = 40;
   fit.batch = 128;
   fit.early_stopping = false;
   train::fit_windows(*ode, ode_opt, train::rollout_mse_loss(*ode), data, val, fit, 1000, gen, nullptr, "ode");
@@ -121,10 +125,13 @@ TEST(NeuralModels, NeuralSdeLearnsTheOuDiffusionByWganGp) {
   CriticConfig critic_config;
   WganCritic critic(1, 1, 10, critic_config);
   auto init_gen = nn::make_generator(23);
+  for (auto& child : sde.named_children())  // the diffusion net; the drift is trained above
+    if (child.key() != "drift") nn::init_default(*child.value(), init_gen);
   nn::init_default(*critic, init_gen);
   train::WganConfig wgan;
   wgan.batch = 128;
   wgan.critic_lr = 2e-4;
+  wgan.generator_lr = 2e-4;
   torch::optim::Adam g_opt(sde.generator_parameters(), torch::optim::AdamOptions(wgan.generator_lr).betas({0.0, 0.9}));
   torch::optim::Adam d_opt(critic->parameters(), torch::optim::AdamOptions(wgan.critic_lr).betas({0.0, 0.9}));
   const train::BatchSource source = [&](int batch) {
@@ -136,6 +143,9 @@ TEST(NeuralModels, NeuralSdeLearnsTheOuDiffusionByWganGp) {
   const auto start = torch::zeros({4000, 1});
   const auto actions = torch::zeros({4000, 60, 1});
   const auto paths = sde.rollout(start, actions, 60, gen);  // 6 s: 6 relaxation times
+  const double std_1s = paths.select(1, 10).std().item<double>();
+  const double exact_1s = stationary * std::sqrt(1 - std::exp(-2 * theta * 1.0));  // 0.526
+  EXPECT_NEAR(std_1s, exact_1s, 0.15 * exact_1s) << "SDE std after 1 s " << std_1s;
   const double std_end = paths.select(1, 59).std().item<double>();
   EXPECT_NEAR(std_end, stationary, 0.15 * stationary) << "SDE stationary std " << std_end;
   const auto ode_paths = sde.rollout(start, actions, 60, c10::nullopt);
