@@ -9,8 +9,70 @@
 
 namespace ndrl::experiments {
 
+namespace {
+
+// One experiment resolved: its run directory's config.yaml text, the seed that names a default
+// run directory, and the run itself.
+struct Resolved {
+  std::string text;
+  std::uint64_t seed = 0;
+  std::function<void(const std::filesystem::path&)> run;
+};
+
+template <class C>
+Resolved resolved(C c, std::uint64_t seed, void (*run)(const C&, const std::filesystem::path&)) {
+  std::string text = resolved_yaml_text(c);
+  return {std::move(text), seed, [c = std::move(c), run](const std::filesystem::path& dir) { run(c, dir); }};
+}
+
+struct Entry {
+  const char* name;
+  Resolved (*resolve)(const YAML::Node& root);  // root holds the `experiment:` key
+};
+
+// The experiments, in the order `--help` lists them.
+const Entry kExperiments[] = {
+    {"cartpole-transition",
+     [](const YAML::Node& r) {
+       auto c = resolve_cartpole_transition_config(r);
+       return resolved(c, c.fit.seed, &run_cartpole_transition);
+     }},
+    {"cartpole-policy-in-model",
+     [](const YAML::Node& r) {
+       auto c = resolve_cartpole_policy_in_model_config(r);
+       return resolved(c, c.fit.seed, &run_cartpole_policy_in_model);
+     }},
+    {"cartpole-adaptation",
+     [](const YAML::Node& r) {
+       auto c = resolve_cartpole_adaptation_config(r);
+       return resolved(c, c.fit.seed, &run_cartpole_adaptation);
+     }},
+    {"mujoco-planning",
+     [](const YAML::Node& r) {
+       auto c = resolve_mujoco_planning_config(r);
+       return resolved(c, c.fit.seed, &run_mujoco_planning);
+     }},
+    {"fit-model",
+     [](const YAML::Node& r) {  // fit-model's own keys are the config's top level
+       YAML::Node rest = YAML::Clone(r);
+       rest.remove("experiment");
+       auto c = resolve_fit_model_config(rest);
+       return resolved(c, c.seed, &run_fit_model);
+     }},
+};
+
+const Entry& find_experiment(const std::string& name) {
+  for (const auto& e : kExperiments)
+    if (name == e.name) return e;
+  throw_unknown_name("experiment", name, experiment_names());
+}
+
+}  // namespace
+
 std::vector<std::string> experiment_names() {
-  return {"cartpole-transition", "cartpole-policy-in-model", "cartpole-adaptation", "mujoco-planning", "fit-model"};
+  std::vector<std::string> names;
+  for (const auto& e : kExperiments) names.emplace_back(e.name);
+  return names;
 }
 
 PreparedRun prepare_experiment(const Config& config, const std::string& out) {
@@ -23,56 +85,22 @@ PreparedRun prepare_experiment(const Config& config, const std::string& out) {
                      return s;
                    }() + ")");
   const std::string name = root["experiment"].Scalar();
-  auto run_dir = [&](std::uint64_t seed) {
-    if (!out.empty()) return std::filesystem::path(out);
-    return std::filesystem::path("runs") / (std::filesystem::path(config.source()).stem().string() + "-" + std::to_string(seed));
-  };
-  if (name == "cartpole-transition") {
-    const auto c = resolve_cartpole_transition_config(root);
-    const auto dir = run_dir(c.fit.seed);
-    return {name, dir, [c, dir] { run_cartpole_transition(c, dir); }};
-  }
-  if (name == "cartpole-policy-in-model") {
-    const auto c = resolve_cartpole_policy_in_model_config(root);
-    const auto dir = run_dir(c.fit.seed);
-    return {name, dir, [c, dir] { run_cartpole_policy_in_model(c, dir); }};
-  }
-  if (name == "cartpole-adaptation") {
-    const auto c = resolve_cartpole_adaptation_config(root);
-    const auto dir = run_dir(c.fit.seed);
-    return {name, dir, [c, dir] { run_cartpole_adaptation(c, dir); }};
-  }
-  if (name == "mujoco-planning") {
-    const auto c = resolve_mujoco_planning_config(root);
-    // configs/mujoco/<setting>/<method>.yaml -> runs/<setting>-<method>-<seed>
-    const auto source = std::filesystem::path(config.source());
-    const auto dir = !out.empty() ? std::filesystem::path(out)
-                                  : std::filesystem::path("runs") / (source.parent_path().filename().string() + "-" +
-                                                                     source.stem().string() + "-" + std::to_string(c.fit.seed));
-    return {name, dir, [c, dir] { run_mujoco_planning(c, dir); }};
-  }
-  if (name == "fit-model") {
-    YAML::Node rest = YAML::Clone(root);
-    rest.remove("experiment");
-    const auto c = resolve_fit_model_config(rest);
-    const auto dir = run_dir(c.seed);
-    return {name, dir, [c, dir] { run_fit_model(c, dir); }};
-  }
-  throw_unknown_name("experiment", name, experiment_names());
+  Resolved r = find_experiment(name).resolve(root);
+  const auto source = std::filesystem::path(config.source());
+  std::filesystem::path dir;
+  if (!out.empty())
+    dir = out;
+  else if (name == "mujoco-planning")  // configs/mujoco/<setting>/<method>.yaml -> runs/<setting>-<method>-<seed>
+    dir = std::filesystem::path("runs") /
+          (source.parent_path().filename().string() + "-" + source.stem().string() + "-" + std::to_string(r.seed));
+  else
+    dir = std::filesystem::path("runs") / (source.stem().string() + "-" + std::to_string(r.seed));
+  return {name, dir, [run = std::move(r.run), dir] { run(dir); }};
 }
 
 std::string resolved_config_text(const YAML::Node& root) {
   const std::string name = root["experiment"] && root["experiment"].IsScalar() ? root["experiment"].Scalar() : "";
-  if (name == "cartpole-transition") return resolved_yaml_text(resolve_cartpole_transition_config(root));
-  if (name == "cartpole-policy-in-model") return resolved_yaml_text(resolve_cartpole_policy_in_model_config(root));
-  if (name == "cartpole-adaptation") return resolved_yaml_text(resolve_cartpole_adaptation_config(root));
-  if (name == "mujoco-planning") return resolved_yaml_text(resolve_mujoco_planning_config(root));
-  if (name == "fit-model") {
-    YAML::Node rest = YAML::Clone(root);
-    rest.remove("experiment");
-    return resolved_yaml_text(resolve_fit_model_config(rest));
-  }
-  throw_unknown_name("experiment", name, experiment_names());
+  return find_experiment(name).resolve(root).text;
 }
 
 RunDir::Reresolve config_reresolver(const std::string& experiment) {
