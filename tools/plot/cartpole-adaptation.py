@@ -51,7 +51,9 @@ def main():
             mean = np.array([np.mean(by_length[L]) for L in lengths])
             std = np.array([np.std(by_length[L]) for L in lengths])
             ax.plot(lengths, mean, marker="o", ms=3, color=COLORS[policy], label=NAMES[policy])
-            ax.fill_between(lengths, mean - std, mean + std, color=COLORS[policy], alpha=0.2)
+            # +-1 std over seeds, clipped to the returns an episode can have (0 to the cap)
+            ax.fill_between(lengths, np.maximum(mean - std, 0), np.minimum(mean + std, 500),
+                            color=COLORS[policy], alpha=0.2)
         ax.set_xlabel("target pole length L (source L = 1)")
         ax.set_ylabel("mean return (cap 500)")
         ax.set_ylim(0, 520)
