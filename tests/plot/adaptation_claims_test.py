@@ -85,6 +85,25 @@ class AdaptationClaims(unittest.TestCase):
         got = [v for c, v, _ in claims.rows if c.startswith("the stochastic source policy is more robust")]
         self.assertEqual(got, ["does not hold"])
 
+    def test_the_adaptation_gain_is_compared_per_policy_across_settings(self):
+        sto_lengths = (2.6, 2.8, 3.0, 3.2, 3.4, 3.6, 3.8)
+
+        def both(det_gain, sto_gain):
+            det = curves_of(ode=[v + det_gain for v in self.falling], source=self.falling)
+            sto = {("stochastic", "source"): {L: [400.0] for L in sto_lengths},
+                   ("stochastic", "ode"): {L: [400.0 + sto_gain] for L in sto_lengths}}
+            claims = adaptation.claims_of({**det, **sto}, {}, ["a", "b"])
+            return [v for c, v, _ in claims.rows if c.startswith("N-ODE adapted gains more")]
+
+        self.assertEqual(both(det_gain=10, sto_gain=30), ["holds"])
+        self.assertEqual(both(det_gain=10, sto_gain=14), ["does not hold"])  # 4 more: a tie
+        self.assertEqual(both(det_gain=30, sto_gain=10), ["does not hold"])
+        # No verdict for a policy that one setting lacks (the SDE drift is stochastic only).
+        det = curves_of(ode=self.flat, source=self.falling)
+        sto = {("stochastic", "source"): {2.6: [400.0]}, ("stochastic", "sde"): {2.6: [450.0]}}
+        rows = adaptation.claims_of({**det, **sto}, {}, ["a", "b"]).rows
+        self.assertFalse([c for c, _, _ in rows if "gains more" in c])
+
 
 if __name__ == "__main__":
     unittest.main()

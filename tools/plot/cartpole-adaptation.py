@@ -162,6 +162,21 @@ def claims_of(curves, efficiency, run_dirs):
                      f"({lead_rule})", leads(gaps),
                      f"mean margin {gaps.mean():+.1f}; " +
                      ", ".join(f"L {L:g}: stoch {sto[L]:.0f} det {det[L]:.0f}" for L in common))
+    # Item 8's second half: each adapted policy run in both settings gains more over the
+    # non-adapted source (mean margin over each setting's own lengths) in the stochastic one.
+    for p in ("ode", "sde", "ens"):
+        gain = {}
+        for setting in ("deterministic", "stochastic"):
+            ca, cs = curve(setting, p), curve(setting, "source")
+            common = [L for L in ca if L in cs]
+            if common:
+                gain[setting] = float(np.mean([ca[L] - cs[L] for L in common]))
+        if len(gain) == 2:
+            claims.check(f"{NAMES[p]} gains more over the non-adapted source in the stochastic setting than in the "
+                         f"deterministic one (by more than {MARGIN} on the mean margin)",
+                         gain["stochastic"] - gain["deterministic"] > MARGIN,
+                         f"mean margin stochastic {gain['stochastic']:+.1f} over L in {RANGES['stochastic']}, "
+                         f"deterministic {gain['deterministic']:+.1f} over L in {RANGES['deterministic']}")
     for setting in sorted({k[0] for k in efficiency}):
         augmented = [k for k in efficiency if k[:2] == (setting, "augmented")]
         larger = [k for k in efficiency if k[:2] == (setting, "scratch-large")]
