@@ -85,6 +85,19 @@ class AdaptationClaims(unittest.TestCase):
         got = [v for c, v, _ in claims.rows if c.startswith("the stochastic source policy is more robust")]
         self.assertEqual(got, ["does not hold"])
 
+    def test_the_stochastic_ensemble_may_drop_at_two_lengths(self):
+        lengths = (2.6, 2.8, 3.0, 3.2, 3.4, 3.6, 3.8)
+        ode = [500, 500, 490, 480, 470, 450, 430]
+
+        def verdict_for(ens):
+            c = {("stochastic", "ode"): {L: [v] for L, v in zip(lengths, ode)},
+                 ("stochastic", "ens"): {L: [v] for L, v in zip(lengths, ens)}}
+            return verdict(c, "stochastic: N-ODE adapted and ensemble adapted are comparable")
+
+        self.assertEqual(verdict_for([500, 440, 490, 480, 470, 390, 430]), "holds")  # 2 drops
+        self.assertEqual(verdict_for([500, 440, 490, 420, 470, 390, 430]), "does not hold")  # 3 drops
+        self.assertEqual(verdict_for([500, 500, 490, 480, 470, 50, 30]), "does not hold")  # mean gap 114
+
     def test_the_adaptation_gain_is_compared_per_policy_across_settings(self):
         sto_lengths = (2.6, 2.8, 3.0, 3.2, 3.4, 3.6, 3.8)
 

@@ -7,7 +7,10 @@ from scratch on the same 2k and on far more target data. claims.txt / claims.csv
 5-8 checked on the mean-over-seeds curves, on the pole lengths each claim names (deterministic
 1.8-3.2, stochastic 2.6-3.8). A gap of at most CLOSE (25 of the 500 cap) at one length is a tie:
 "a beats b" needs a never behind by more than that and ahead by more than MARGIN on the mean; a
-decline needs a rank trend and a fitted drop of more than DROP.
+decline needs a rank trend and a fitted drop of more than DROP. "Nearly identical" allows no
+length apart by more than CLOSE; the stochastic ensemble's "comparable, with occasional drops"
+allows DROPS such lengths. The adaptation gain (item 8) is an adapted policy's mean margin over
+the source, compared between the settings.
 """
 from collections import defaultdict
 import os
@@ -85,6 +88,7 @@ def main():
 RANGES = {"deterministic": (1.8, 3.2), "stochastic": (2.6, 3.8)}  # the lengths of Fig. 4a and 4b
 CLOSE = 25  # a gap (of the 500 cap) within which two policies tie at one length
 MARGIN = 5  # "a beats b": ahead by more than 1% of the cap on the mean over the lengths
+DROPS = 2  # "comparable, with occasional drops": this many lengths may be apart by more than CLOSE
 DECLINE = -0.5  # a decline is a clear rank trend over the lengths, not one dip in a flat curve
 DROP = 25  # ... and the least-squares line over the lengths falls by more than this
 
@@ -126,6 +130,19 @@ def claims_of(curves, efficiency, run_dirs):
         claims.check(f"{setting}: {NAMES[a]} and {NAMES[b]} are nearly identical (|gap| <= {CLOSE} at every L)",
                      max(gaps) <= CLOSE, f"mean |gap| {np.mean(gaps):.1f}, largest {max(gaps):.1f} at L = {worst:g}")
 
+    def comparable(setting, a, b):  # the paper's "comparable, with occasional drops" (item 7)
+        ca, cb = curve(setting, a), curve(setting, b)
+        common = [L for L in ca if L in cb]
+        if not common:
+            return
+        gaps = np.array([abs(ca[L] - cb[L]) for L in common])
+        apart = [L for L, g in zip(common, gaps) if g > CLOSE]
+        claims.check(f"{setting}: {NAMES[a]} and {NAMES[b]} are comparable (|gap| <= {CLOSE} at all but at most "
+                     f"{DROPS} lengths, mean |gap| <= {CLOSE})",
+                     bool(len(apart) <= DROPS and gaps.mean() <= CLOSE),
+                     f"mean |gap| {gaps.mean():.1f}; apart by > {CLOSE} at " +
+                     (", ".join(f"L = {L:g} ({ca[L] - cb[L]:+.0f})" for L in apart) or "no length"))
+
     def declines(setting, p):
         c = curve(setting, p)
         if len(c) < 3:
@@ -151,7 +168,7 @@ def claims_of(curves, efficiency, run_dirs):
         if "ode" in adapted and "sde" in adapted:
             close(setting, "ode", "sde")
         if "ode" in adapted and "ens" in adapted:
-            close(setting, "ode", "ens")
+            (comparable if setting == "stochastic" else close)(setting, "ode", "ens")
         for p in adapted + ["source", "scratch"]:
             declines(setting, p)
     det, sto = curve("deterministic", "source"), curve("stochastic", "source")
