@@ -25,6 +25,20 @@ Resolved resolved(C c, std::uint64_t seed, void (*run)(const C&, const std::file
   return {std::move(text), seed, [c = std::move(c), run](const std::filesystem::path& dir) { run(c, dir); }};
 }
 
+// The four experiments whose config nests the fit-model keys under `fit:`.
+template <class C, C (*Resolve)(const YAML::Node&), void (*Run)(const C&, const std::filesystem::path&)>
+Resolved with_fit_seed(const YAML::Node& root) {
+  auto c = Resolve(root);
+  return resolved(c, c.fit.seed, Run);
+}
+
+Resolved fit_model_entry(const YAML::Node& root) {  // fit-model's own keys are the config's top level
+  YAML::Node rest = YAML::Clone(root);
+  rest.remove("experiment");
+  auto c = resolve_fit_model_config(rest);
+  return resolved(c, c.seed, &run_fit_model);
+}
+
 struct Entry {
   const char* name;
   Resolved (*resolve)(const YAML::Node& root);  // root holds the `experiment:` key
@@ -33,32 +47,13 @@ struct Entry {
 // The experiments, in the order `--help` lists them.
 const Entry kExperiments[] = {
     {"cartpole-transition",
-     [](const YAML::Node& r) {
-       auto c = resolve_cartpole_transition_config(r);
-       return resolved(c, c.fit.seed, &run_cartpole_transition);
-     }},
-    {"cartpole-policy-in-model",
-     [](const YAML::Node& r) {
-       auto c = resolve_cartpole_policy_in_model_config(r);
-       return resolved(c, c.fit.seed, &run_cartpole_policy_in_model);
-     }},
+     &with_fit_seed<CartpoleTransitionConfig, resolve_cartpole_transition_config, run_cartpole_transition>},
+    {"cartpole-policy-in-model", &with_fit_seed<CartpolePolicyInModelConfig, resolve_cartpole_policy_in_model_config,
+                                                run_cartpole_policy_in_model>},
     {"cartpole-adaptation",
-     [](const YAML::Node& r) {
-       auto c = resolve_cartpole_adaptation_config(r);
-       return resolved(c, c.fit.seed, &run_cartpole_adaptation);
-     }},
-    {"mujoco-planning",
-     [](const YAML::Node& r) {
-       auto c = resolve_mujoco_planning_config(r);
-       return resolved(c, c.fit.seed, &run_mujoco_planning);
-     }},
-    {"fit-model",
-     [](const YAML::Node& r) {  // fit-model's own keys are the config's top level
-       YAML::Node rest = YAML::Clone(r);
-       rest.remove("experiment");
-       auto c = resolve_fit_model_config(rest);
-       return resolved(c, c.seed, &run_fit_model);
-     }},
+     &with_fit_seed<CartpoleAdaptationConfig, resolve_cartpole_adaptation_config, run_cartpole_adaptation>},
+    {"mujoco-planning", &with_fit_seed<MujocoPlanningConfig, resolve_mujoco_planning_config, run_mujoco_planning>},
+    {"fit-model", &fit_model_entry},
 };
 
 const Entry& find_experiment(const std::string& name) {
