@@ -264,8 +264,7 @@ TEST(MpcPlanner, PlansWithEveryModelKind) {
   nn::init_default(*ode, init_gen);
   nn::init_default(*lode, init_gen);
   auto sde = std::make_shared<dynamics::NeuralSde>(ode, dynamics::NeuralSdeConfig{});
-  for (auto& child : sde->named_children())
-    if (child.key() != "drift") nn::init_default(*child.value(), init_gen);
+  sde->init_generator(init_gen);
   auto lsde = std::make_shared<dynamics::LatentSde>(lode, dynamics::LatentSdeConfig{});
   lsde->init_generator(init_gen);
   const std::vector<std::shared_ptr<dynamics::TransitionModel>> models{ode, sde, lode, lsde};

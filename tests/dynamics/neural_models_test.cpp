@@ -125,8 +125,7 @@ TEST(NeuralModels, NeuralSdeLearnsTheOuDiffusionByWganGp) {
   CriticConfig critic_config;
   WganCritic critic(1, 1, 10, critic_config);
   auto init_gen = nn::make_generator(23);
-  for (auto& child : sde.named_children())  // the diffusion net; the drift is trained above
-    if (child.key() != "drift") nn::init_default(*child.value(), init_gen);
+  sde.init_generator(init_gen);  // the drift is trained above
   nn::init_default(*critic, init_gen);
   train::WganConfig wgan;
   wgan.batch = 128;

@@ -4,6 +4,7 @@
 // differently before each, and the two metrics files must agree to the last digit.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>

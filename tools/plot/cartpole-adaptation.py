@@ -107,12 +107,15 @@ def claims_of(curves, efficiency, run_dirs):
         by_length = curves.get((setting, policy), {})
         return {L: float(np.mean(v)) for L, v in sorted(by_length.items()) if low - 1e-9 <= L <= high + 1e-9}
 
-    def beats(setting, a, b):
+    def gaps_of(setting, a, b):  # the lengths both curves have, and the gaps a - b there
         ca, cb = curve(setting, a), curve(setting, b)
         common = [L for L in ca if L in cb]
+        return common, np.array([ca[L] - cb[L] for L in common])
+
+    def beats(setting, a, b):
+        common, gaps = gaps_of(setting, a, b)
         if not common:
             return
-        gaps = np.array([ca[L] - cb[L] for L in common])
         ahead, behind = int(np.sum(gaps > CLOSE)), int(np.sum(gaps < -CLOSE))
         worst = common[int(np.argmin(gaps))]
         claims.check(f"{setting}: {NAMES[a]} beats {NAMES[b]} over L in {RANGES[setting]} ({lead_rule})", leads(gaps),
@@ -121,27 +124,25 @@ def claims_of(curves, efficiency, run_dirs):
                      f"smallest margin {gaps.min():+.1f} at L = {worst:g}")
 
     def close(setting, a, b):
-        ca, cb = curve(setting, a), curve(setting, b)
-        common = [L for L in ca if L in cb]
+        common, gaps = gaps_of(setting, a, b)
         if not common:
             return
-        gaps = [abs(ca[L] - cb[L]) for L in common]
+        gaps = np.abs(gaps)
         worst = common[int(np.argmax(gaps))]
         claims.check(f"{setting}: {NAMES[a]} and {NAMES[b]} are nearly identical (|gap| <= {CLOSE} at every L)",
-                     max(gaps) <= CLOSE, f"mean |gap| {np.mean(gaps):.1f}, largest {max(gaps):.1f} at L = {worst:g}")
+                     bool(gaps.max() <= CLOSE),
+                     f"mean |gap| {gaps.mean():.1f}, largest {gaps.max():.1f} at L = {worst:g}")
 
     def comparable(setting, a, b):  # the paper's "comparable, with occasional drops" (item 7)
-        ca, cb = curve(setting, a), curve(setting, b)
-        common = [L for L in ca if L in cb]
+        common, gaps = gaps_of(setting, a, b)
         if not common:
             return
-        gaps = np.array([abs(ca[L] - cb[L]) for L in common])
-        apart = [L for L, g in zip(common, gaps) if g > CLOSE]
+        apart = [(L, g) for L, g in zip(common, gaps) if abs(g) > CLOSE]
         claims.check(f"{setting}: {NAMES[a]} and {NAMES[b]} are comparable (|gap| <= {CLOSE} at all but at most "
                      f"{DROPS} lengths, mean |gap| <= {CLOSE})",
-                     bool(len(apart) <= DROPS and gaps.mean() <= CLOSE),
-                     f"mean |gap| {gaps.mean():.1f}; apart by > {CLOSE} at " +
-                     (", ".join(f"L = {L:g} ({ca[L] - cb[L]:+.0f})" for L in apart) or "no length"))
+                     bool(len(apart) <= DROPS and np.abs(gaps).mean() <= CLOSE),
+                     f"mean |gap| {np.abs(gaps).mean():.1f}; apart by > {CLOSE} at " +
+                     (", ".join(f"L = {L:g} ({g:+.0f})" for L, g in apart) or "no length"))
 
     def declines(setting, p):
         c = curve(setting, p)
@@ -184,10 +185,9 @@ def claims_of(curves, efficiency, run_dirs):
     for p in ("ode", "sde", "ens"):
         gain = {}
         for setting in ("deterministic", "stochastic"):
-            ca, cs = curve(setting, p), curve(setting, "source")
-            common = [L for L in ca if L in cs]
+            common, gaps = gaps_of(setting, p, "source")
             if common:
-                gain[setting] = float(np.mean([ca[L] - cs[L] for L in common]))
+                gain[setting] = float(gaps.mean())
         if len(gain) == 2:
             claims.check(f"{NAMES[p]} gains more over the non-adapted source in the stochastic setting than in the "
                          f"deterministic one (by more than {MARGIN} on the mean margin)",

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ndrl/core/config.hpp"
+#include "ndrl/nn/init.hpp"
 
 namespace ndrl::dynamics {
 
@@ -41,6 +42,11 @@ void NeuralSde::set_clip_bounds(const at::Tensor& low, const at::Tensor& high) {
   torch::NoGradGuard no_grad;
   clip_low_.copy_(low);
   clip_high_.copy_(high);
+}
+
+void NeuralSde::init_generator(at::Generator& gen) {
+  nn::init_default(*diffusion_, gen);
+  if (projection_) nn::init_default(*projection_, gen);
 }
 
 std::vector<at::Tensor> NeuralSde::generator_parameters() {

@@ -46,6 +46,9 @@ class NeuralSde : public TransitionModel {
   void set_clip_bounds(const at::Tensor& low, const at::Tensor& high);
   // The parameters the GAN trains: diffusion (and projection).
   std::vector<at::Tensor> generator_parameters();
+  // Default (PyTorch) initialisation of the diffusion (and projection) from `gen`; the drift
+  // keeps its weights.
+  void init_generator(at::Generator& gen);
   std::shared_ptr<NeuralOde> drift_model() const { return drift_; }
   const NeuralSdeConfig& config() const { return config_; }
 

@@ -167,8 +167,7 @@ FittedModels::FittedModels(const FitModelConfig& config, const envs::EnvSpec& sp
     top = ode;
     if (c.model == "sde") {
       sde = std::make_shared<dynamics::NeuralSde>(ode, c.sde);
-      for (auto& child : sde->named_children())  // its own parts; the drift is initialised above
-        if (child.key() != "drift") nn::init_default(*child.value(), init_gen);
+      sde->init_generator(init_gen);  // the drift is initialised above
       generator_params = sde->generator_parameters();
       top = sde;
     }
