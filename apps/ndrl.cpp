@@ -233,6 +233,7 @@ struct SweepArgs {
   std::string out;
   std::string dir;  // of `sweep status` and `sweep run-cell`
   int cell = 0;
+  std::string cells;  // --cells
 };
 
 // `sweep status` takes the sweep directory or the sweep file, which names its default directory
@@ -250,9 +251,11 @@ int cmd_sweep(const SweepArgs& args, const std::string& log_level) {
   if (args.file.empty()) throw BadInput("sweep: give a sweep file (ndrl sweep SWEEP.yaml), or `ndrl sweep status DIR`");
   const auto spec = experiments::read_sweep_file(args.file);
   const bool create = !(args.dry_run && args.launcher == "local");
+  // A bad --cells exits 2 before the sweep directory is made.
+  experiments::parse_cell_selection(args.cells, static_cast<int>(experiments::expand_sweep(spec).size()));
   const auto sweep = experiments::open_sweep(spec, args.out, create);
-  if (args.launcher == "slurm") return experiments::submit_sweep_slurm(sweep, {log_level, args.dry_run});
-  return experiments::run_sweep_local(sweep, {args.jobs, log_level, args.dry_run});
+  if (args.launcher == "slurm") return experiments::submit_sweep_slurm(sweep, {log_level, args.dry_run, args.cells});
+  return experiments::run_sweep_local(sweep, {args.jobs, log_level, args.dry_run, args.cells});
 }
 
 }  // namespace
@@ -343,6 +346,8 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("--dry-run", sweep.dry_run,
                       "Print the cells and do nothing (slurm: write the script without submitting it)");
   sweep_cmd->add_option("--out", sweep.out, "Sweep directory (default runs/sweeps/<name>)");
+  sweep_cmd->add_option("--cells", sweep.cells,
+                        "Run (or submit) only these cell indices of sweep.csv, e.g. 4-7 or 0,2,5-6 (default: all)");
   sweep_cmd->require_subcommand(0, 1);
   auto* sweep_status_cmd = sweep_cmd->add_subcommand(
       "status", "Each cell's state from its run directory, with squeue/sacct's view of a submitted Slurm job");

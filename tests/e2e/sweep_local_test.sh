@@ -58,6 +58,19 @@ done
 for c in 000-seed-0 001-seed-1 002-seed-2 003-seed-3; do grep -q "$c *pending" "$tmp/dry.log" || fail "dry run lacks $c"; done
 [ -e "$out" ] && fail "the dry run created the sweep directory"
 
+# --cells: only the named cells run; a bad selection exits 2 before the directory is made.
+"$ndrl" sweep "$tmp/tiny.yaml" --out "$tmp/picked" --cells 4 >"$tmp/picked.log" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "field '--cells' = 4: must be cell indices in \[0, 3\]" "$tmp/picked.log" ||
+  { fail "--cells 4: rc=$rc"; cat "$tmp/picked.log"; }
+[ -e "$tmp/picked" ] && fail "a bad --cells created the sweep directory"
+"$ndrl" sweep "$tmp/tiny.yaml" --out "$tmp/picked" --cells 1,3 --jobs 2 >"$tmp/picked.log" 2>&1 ||
+  { fail "--cells 1,3"; cat "$tmp/picked.log"; }
+for c in 001-seed-1 003-seed-3; do
+  [ "$(sed -n 's/^state: //p' "$tmp/picked/cells/$c/sweep-status" 2>/dev/null)" = done ] || fail "--cells 1,3: $c not done"
+done
+for c in 000-seed-0 002-seed-2; do [ -e "$tmp/picked/cells/$c" ] && fail "--cells 1,3 ran $c"; done
+
 # Cell 3's directory already holds another run: its ndrl run refuses it (exit 2) at run time.
 mkdir -p "$cells/003-seed-3"
 printf 'experiment: cartpole-transition\nseed: 99\n' >"$cells/003-seed-3/config.yaml"

@@ -108,6 +108,24 @@ TEST_F(SweepTest, BadInputNamesTheField) {
   EXPECT_NE(bad_input("base: a.yaml\ngrid: {eval_windows: [60, -1]}\n").find("sweep cell 1"), std::string::npos);
 }
 
+TEST(SweepCells, SelectionParsesRangesAndSinglesAndRefusesTheRest) {
+  using ndrl::experiments::parse_cell_selection;
+  EXPECT_EQ(parse_cell_selection("", 3), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(parse_cell_selection("4-7", 8), (std::vector<int>{4, 5, 6, 7}));
+  EXPECT_EQ(parse_cell_selection("0,2,5-6", 8), (std::vector<int>{0, 2, 5, 6}));
+  EXPECT_EQ(parse_cell_selection("3", 4), (std::vector<int>{3}));
+  for (const std::string text : {"8", "7-8", "a", "1,,2", "2,1", "3-1", "1-2,2", "-1", "1,", "1-", " 1"}) {
+    try {
+      parse_cell_selection(text, 8);
+      ADD_FAILURE() << "accepted '" << text << "'";
+    } catch (const ndrl::BadInput& e) {
+      EXPECT_NE(std::string(e.what()).find("field '--cells' = " + text + ": must be cell indices in [0, 7]"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST_F(SweepTest, SweepDirectoryRefusesAnotherSweepAndReopensTheSame) {
   const auto spec = parse("base: a.yaml\ngrid: {seed: [0, 1]}\n");
   const auto out = (dir_ / "sweep").string();

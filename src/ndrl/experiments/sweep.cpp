@@ -468,6 +468,33 @@ void Sweep::write_index() const {
 
 bool is_sweep_dir(const fs::path& dir) { return fs::is_regular_file(dir / "sweep.yaml"); }
 
+std::vector<int> parse_cell_selection(const std::string& text, int n_cells) {
+  std::vector<int> cells;
+  if (text.empty()) {
+    for (int i = 0; i < n_cells; ++i) cells.push_back(i);
+    return cells;
+  }
+  const std::string allowed = "must be cell indices in [0, " + std::to_string(n_cells - 1) +
+                              "] as ascending ranges and singles, e.g. 4-7 or 0,2,5-6";
+  const auto bad = [&] { throw_bad_value("--cells", text, allowed.c_str()); };
+  const auto number = [&](const std::string& part) {
+    if (part.empty() || part.size() > 9 || part.find_first_not_of("0123456789") != std::string::npos) bad();
+    const int value = std::stoi(part);
+    if (value >= n_cells) bad();
+    return value;
+  };
+  std::stringstream parts(text);
+  for (std::string part; std::getline(parts, part, ',');) {
+    const auto dash = part.find('-');
+    const int first = number(part.substr(0, dash));
+    const int last = dash == std::string::npos ? first : number(part.substr(dash + 1));
+    if (last < first || (!cells.empty() && first <= cells.back())) bad();
+    for (int i = first; i <= last; ++i) cells.push_back(i);
+  }
+  if (cells.empty() || text.back() == ',') bad();
+  return cells;
+}
+
 Sweep open_sweep(const SweepSpec& spec, const std::string& out, bool create) {
   Sweep sweep;
   sweep.dir = out.empty() ? default_sweep_dir(spec) : fs::path(out);
@@ -581,9 +608,11 @@ int run_sweep_local(const Sweep& sweep, const LocalOptions& options) {
   // A cell gets the CPUs its sweep file asks for (as a Slurm task does), never more than its share
   // of the machine: on 2 shared cores a hopper SAC epoch ran 19x slower with 2 threads than with 1.
   const int threads = std::max(1, std::min(sweep.spec.resources.cpus, cores / jobs));
+  const std::vector<int> selected = parse_cell_selection(options.cells, static_cast<int>(sweep.cells.size()));
   std::vector<int> todo;
   int done = 0;
-  for (const auto& cell : sweep.cells) {
+  for (int index : selected) {
+    const SweepCell& cell = sweep.cells[static_cast<std::size_t>(index)];
     const CellStatus s = read_cell_status(sweep.cell_dir(cell));
     if (s.state == CellState::done) {
       ++done;
@@ -593,11 +622,15 @@ int run_sweep_local(const Sweep& sweep, const LocalOptions& options) {
       todo.push_back(cell.index);
     }
   }
-  const int total = static_cast<int>(sweep.cells.size());
-  std::printf("sweep %s: %d cells (%d done, %zu to run), %d at a time with %d LibTorch threads each; %s\n",
-              sweep.spec.name.c_str(), total, done, todo.size(), jobs, threads, (sweep.dir / "cells").c_str());
+  const int total = static_cast<int>(selected.size());
+  const std::string of_all =
+      total < static_cast<int>(sweep.cells.size()) ? " (--cells " + options.cells + " of " + std::to_string(sweep.cells.size()) + ")" : "";
+  std::printf("sweep %s: %d cells%s (%d done, %zu to run), %d at a time with %d LibTorch threads each; %s\n",
+              sweep.spec.name.c_str(), total, of_all.c_str(), done, todo.size(), jobs, threads,
+              (sweep.dir / "cells").c_str());
   if (options.dry_run) {
-    for (const auto& cell : sweep.cells) {
+    for (int index : selected) {
+      const SweepCell& cell = sweep.cells[static_cast<std::size_t>(index)];
       const CellStatus s = read_cell_status(sweep.cell_dir(cell));
       std::string args;
       for (const auto& a : cell.assignments()) args += " " + a;
@@ -757,12 +790,13 @@ bool slurm_job_queued(const std::string& job_id) {
 
 int submit_sweep_slurm(const Sweep& sweep, const SlurmOptions& options) {
   std::vector<int> todo;
-  for (const auto& cell : sweep.cells) {
-    const CellStatus s = read_cell_status(sweep.cell_dir(cell));
-    if (s.state != CellState::done) todo.push_back(cell.index);
+  const std::vector<int> selected = parse_cell_selection(options.cells, static_cast<int>(sweep.cells.size()));
+  for (int index : selected) {
+    const CellStatus s = read_cell_status(sweep.cell_dir(sweep.cells[static_cast<std::size_t>(index)]));
+    if (s.state != CellState::done) todo.push_back(index);
   }
   if (todo.empty()) {
-    std::printf("sweep %s: all %zu cells are done\n", sweep.spec.name.c_str(), sweep.cells.size());
+    std::printf("sweep %s: all %zu selected cells are done\n", sweep.spec.name.c_str(), selected.size());
     return 0;
   }
   const std::string previous = recorded_job_id(sweep);

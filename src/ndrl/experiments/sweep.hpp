@@ -174,10 +174,15 @@ Sweep load_sweep(const std::filesystem::path& dir);
 // True when `dir` holds a sweep (sweep.yaml).
 bool is_sweep_dir(const std::filesystem::path& dir);
 
+// `--cells`: the cell indices a launcher may run, from "4-7", "1,3,5" or "0-2,6" (ascending,
+// each once); "" selects every cell. Bad text or an index outside [0, n_cells) is BadInput.
+std::vector<int> parse_cell_selection(const std::string& text, int n_cells);
+
 struct LocalOptions {
   int jobs = 0;               // cells at once; 0: max(1, cores / resources.cpus)
   std::string log_level = "info";
   bool dry_run = false;
+  std::string cells;  // --cells: run only these (parse_cell_selection); "" = all
 };
 // Runs every cell that is not done, `jobs` at a time, each with max(1, cores / jobs) LibTorch
 // threads. A failing cell is marked failed and the rest go on. SIGINT/SIGTERM stop the running
@@ -188,6 +193,7 @@ int run_sweep_local(const Sweep& sweep, const LocalOptions& options);
 struct SlurmOptions {
   std::string log_level = "info";
   bool dry_run = false;  // write the script, do not submit
+  std::string cells;     // --cells: submit only these (parse_cell_selection); "" = all
 };
 // Writes slurm/array.sbatch over the cells that are not done and submits it with sbatch,
 // recording the job id in slurm/job_id. Refuses while a previous job of the sweep is queued.
