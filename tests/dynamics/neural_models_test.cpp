@@ -85,16 +85,16 @@ TEST(NeuralModels, NeuralOdeLearnsAControlledLinearSystem) {
 }
 
 // A 1-D Ornstein-Uhlenbeck process ds = -theta s dt + sigma dW observed every dt: the N-ODE
-// fitted first learns the mean flow, the WGAN-GP then fits the diffusion. Sampled paths must
-// have the exact std after 1 s (the training windows' span) and reach the stationary std
-// sigma / sqrt(2 theta), both within 15%; the ODE alone has no spread. Every weight comes from
-// the test's generators. Over 10 seed triples this set-up gave stationary std / exact in
-// 0.89-1.08; with a generator learning rate of 8e-4 (4x the critic's) and 15 drift epochs the
-// final iterate ranged 0.96-1.34.
-TEST(NeuralModels, NeuralSdeLearnsTheOuDiffusionByWganGp) {
+// fitted first learns the mean flow, the WGAN-GP then fits the diffusion. Every weight comes
+// from generators seeded base, base + 1 and base + 2.
+struct OuFit {
+  double std_1s_ratio = 0, stationary_ratio = 0;  // sampled std / exact, after 1 s and after 6 s
+  double ode_spread = 0, ode_from_one = 0;        // the ODE alone: its std after 6 s; s(1 s) from s0 = 1
+};
+OuFit fit_ou_sde(int base, int drift_epochs, double generator_lr, double generator_ema) {
   const double theta = 1.0, sigma = 0.8, dt = 0.1;
   const double stationary = sigma / std::sqrt(2 * theta);  // 0.566
-  auto gen = nn::make_generator(21);
+  auto gen = nn::make_generator(base);
   auto make = [&](int n, int T) {  // exact OU transitions from the stationary law; actions 0
     auto obs = torch::empty({n, T, 1});
     auto s = at::normal(0.0, stationary, {n, 1}, gen);
@@ -109,10 +109,10 @@ TEST(NeuralModels, NeuralSdeLearnsTheOuDiffusionByWganGp) {
   NeuralOdeConfig ode_config;
   ode_config.width = 32;
   ode_config.n_hidden = 2;
-  auto ode = make_ode(1, 1, dt, ode_config, 22);
+  auto ode = make_ode(1, 1, dt, ode_config, base + 1);
   torch::optim::Adam ode_opt(ode->parameters(), torch::optim::AdamOptions(3e-3));
   train::FitConfig fit;
-  fit.max_epochs = 40;
+  fit.max_epochs = drift_epochs;
   fit.batch = 128;
   fit.early_stopping = false;
   train::fit_windows(*ode, ode_opt, train::rollout_mse_loss(*ode), data, val, fit, 1000, gen, nullptr, "ode");
@@ -124,13 +124,14 @@ TEST(NeuralModels, NeuralSdeLearnsTheOuDiffusionByWganGp) {
   for (auto& p : ode->parameters()) p.requires_grad_(false);
   CriticConfig critic_config;
   WganCritic critic(1, 1, 10, critic_config);
-  auto init_gen = nn::make_generator(23);
+  auto init_gen = nn::make_generator(base + 2);
   sde.init_generator(init_gen);  // the drift is trained above
   nn::init_default(*critic, init_gen);
   train::WganConfig wgan;
   wgan.batch = 128;
   wgan.critic_lr = 2e-4;
-  wgan.generator_lr = 2e-4;
+  wgan.generator_lr = generator_lr;
+  wgan.generator_ema = generator_ema;
   torch::optim::Adam g_opt(sde.generator_parameters(), torch::optim::AdamOptions(wgan.generator_lr).betas({0.0, 0.9}));
   torch::optim::Adam d_opt(critic->parameters(), torch::optim::AdamOptions(wgan.critic_lr).betas({0.0, 0.9}));
   const train::BatchSource source = [&](int batch) {
@@ -142,16 +143,92 @@ TEST(NeuralModels, NeuralSdeLearnsTheOuDiffusionByWganGp) {
   const auto start = torch::zeros({4000, 1});
   const auto actions = torch::zeros({4000, 60, 1});
   const auto paths = sde.rollout(start, actions, 60, gen);  // 6 s: 6 relaxation times
-  const double std_1s = paths.select(1, 10).std().item<double>();
   const double exact_1s = stationary * std::sqrt(1 - std::exp(-2 * theta * 1.0));  // 0.526
-  EXPECT_NEAR(std_1s, exact_1s, 0.15 * exact_1s) << "SDE std after 1 s " << std_1s;
-  const double std_end = paths.select(1, 59).std().item<double>();
-  EXPECT_NEAR(std_end, stationary, 0.15 * stationary) << "SDE stationary std " << std_end;
-  const auto ode_paths = sde.rollout(start, actions, 60, c10::nullopt);
-  EXPECT_LT(ode_paths.select(1, 59).std().item<double>(), 1e-6);
-  // and the drift has the OU mean flow: from s0 = 1 the ODE decays like exp(-theta t).
-  const auto from_one = ode->rollout(torch::ones({1, 1}), actions.slice(0, 0, 1), 11, c10::nullopt);
-  EXPECT_NEAR(from_one[0][10][0].item<double>(), std::exp(-theta * 1.0), 0.1);
+  OuFit r;
+  r.std_1s_ratio = paths.select(1, 10).std().item<double>() / exact_1s;
+  r.stationary_ratio = paths.select(1, 59).std().item<double>() / stationary;
+  r.ode_spread = sde.rollout(start, actions, 60, c10::nullopt).select(1, 59).std().item<double>();
+  r.ode_from_one = ode->rollout(torch::ones({1, 1}), actions.slice(0, 0, 1), 11, c10::nullopt)[0][10][0].item<double>();
+  return r;
+}
+
+// Sampled paths have the exact std after 1 s (the training windows' span) and reach the
+// stationary std sigma / sqrt(2 theta), both within 15%; the ODE alone has no spread and decays
+// like exp(-theta t). Over 10 seed triples (21, 31, ..., 111) this set-up gave stationary std /
+// exact in 0.89-1.08.
+TEST(NeuralModels, NeuralSdeLearnsTheOuDiffusionByWganGp) {
+  const OuFit r = fit_ou_sde(21, 40, 2e-4, 0.0);
+  EXPECT_NEAR(r.std_1s_ratio, 1.0, 0.15) << "SDE std after 1 s / exact";
+  EXPECT_NEAR(r.stationary_ratio, 1.0, 0.15) << "SDE stationary std / exact";
+  EXPECT_LT(r.ode_spread, 1e-6);
+  EXPECT_NEAR(r.ode_from_one, std::exp(-1.0), 0.1);
+}
+
+// With the generator's learning rate at 4x the critic's (the paper's ratio is 10x) and 15 drift
+// epochs, the last iterate oscillates: over seeds 21, 31, ..., 81 its stationary std / exact was
+// 0.96-1.34 (1.34 at seed 61, the one here). The moving average of the iterates
+// (generator_ema 0.99, about the last 100 of 1,500) gave 0.97-1.11 over the same seeds, 1.07
+// here; 0.999 averaged in too many early iterates (0.73-0.84).
+TEST(NeuralModels, WganGeneratorEmaSteadiesTheOuDiffusionAtAFastGenerator) {
+  const OuFit r = fit_ou_sde(61, 15, 8e-4, 0.99);
+  EXPECT_NEAR(r.std_1s_ratio, 1.0, 0.15) << "SDE std after 1 s / exact";
+  EXPECT_NEAR(r.stationary_ratio, 1.0, 0.15) << "SDE stationary std / exact";
+}
+
+// generator_ema: the training trajectory is the one without it (same critic, same last
+// generator iterate), and the generator ends as the exponential moving average of its
+// iterates, recomputed here from the iterates the hook sees.
+TEST(NeuralModels, WganGeneratorEmaIsTheMovingAverageOfTheIterates) {
+  const double decay = 0.8;
+  const int iterations = 25;
+  auto run = [&](double ema, std::vector<at::Tensor>* iterates) {
+    NeuralOdeConfig ode_config;
+    ode_config.width = 8;
+    ode_config.n_hidden = 1;
+    auto ode = make_ode(2, 1, 0.1, ode_config, 41);
+    for (auto& p : ode->parameters()) p.requires_grad_(false);
+    NeuralSdeConfig sde_config;
+    sde_config.width = 8;
+    sde_config.clip = false;
+    auto sde = std::make_shared<NeuralSde>(ode, sde_config);
+    CriticConfig critic_config;
+    critic_config.hidden = {16};
+    WganCritic critic(2, 1, 4, critic_config);
+    auto init_gen = nn::make_generator(42);
+    sde->init_generator(init_gen);
+    nn::init_default(*critic, init_gen);
+    train::WganConfig wgan;
+    wgan.batch = 16;
+    wgan.generator_ema = ema;
+    torch::optim::Adam g_opt(sde->generator_parameters(), torch::optim::AdamOptions(1e-2).betas({0.0, 0.9}));
+    torch::optim::Adam d_opt(critic->parameters(), torch::optim::AdamOptions(1e-2).betas({0.0, 0.9}));
+    auto gen = nn::make_generator(43);
+    const train::WindowSet data{at::normal(0.0, 1.0, {64, 4, 2}, gen), torch::zeros({64, 4, 1})};
+    const auto flat = [&] {
+      std::vector<at::Tensor> parts;
+      for (const auto& p : sde->generator_parameters()) parts.push_back(p.detach().flatten());
+      return torch::cat(parts);
+    };
+    if (iterates) iterates->push_back(flat());
+    train::train_wgan(*sde, critic, g_opt, d_opt, train::reshuffled_batches(data, gen), iterations, wgan, gen, nullptr,
+                      "gan", 0, 10, [&](int) {
+                        if (iterates) iterates->push_back(flat());
+                      });
+    std::vector<at::Tensor> critic_params;
+    for (const auto& p : critic->parameters()) critic_params.push_back(p.detach().clone().flatten());
+    return std::make_pair(flat(), torch::cat(critic_params));
+  };
+  std::vector<at::Tensor> iterates;
+  const auto [ema_generator, ema_critic] = run(decay, &iterates);
+  const auto [last_generator, last_critic] = run(0.0, nullptr);
+  ASSERT_EQ(iterates.size(), static_cast<std::size_t>(iterations + 1));
+  EXPECT_TRUE(torch::equal(iterates.back(), last_generator)) << "the average changed the trajectory";
+  EXPECT_TRUE(torch::equal(ema_critic, last_critic));
+  auto expected = iterates[0].to(torch::kDouble);
+  for (std::size_t k = 1; k < iterates.size(); ++k) expected = decay * expected + (1 - decay) * iterates[k].to(torch::kDouble);
+  EXPECT_LT((ema_generator.to(torch::kDouble) - expected).abs().max().item<double>(), 1e-5);
+  // and it is not the last iterate
+  EXPECT_GT((ema_generator - last_generator).abs().max().item<double>(), 1e-3);
 }
 
 // The penalty's gradient norm and its parameter gradient (double back-propagation) against

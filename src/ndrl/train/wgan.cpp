@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
@@ -21,6 +22,8 @@ void WganConfig::validate(const std::string& prefix) const {
   require(beta2 >= 0 && beta2 < 1, join_field(prefix, "beta2"), beta2, "must be in [0, 1)");
   require(gp_weight >= 0, join_field(prefix, "gp_weight"), gp_weight, "must be >= 0");
   require(n_critic >= 1, join_field(prefix, "n_critic"), n_critic, "must be >= 1");
+  require(generator_ema >= 0 && generator_ema < 1, join_field(prefix, "generator_ema"), generator_ema,
+          "must be in [0, 1) (0: the last iterate)");
 }
 
 BatchSource reshuffled_batches(WindowSet windows, at::Generator& gen) {
@@ -48,6 +51,16 @@ WganReport train_wgan(dynamics::TransitionModel& model, dynamics::WganCritic& cr
                       at::Generator& gen, MetricsLog* metrics, const std::string& phase, std::int64_t step_offset,
                       int log_every, const std::function<void(int)>& after_iteration) {
   WganReport report;
+  // The generator's parameters are the ones its optimizer steps.
+  std::vector<at::Tensor> params, shadow;
+  if (config.generator_ema > 0) {
+    torch::NoGradGuard no_grad;
+    for (const auto& group : generator_opt.param_groups())
+      for (const auto& p : group.params()) {
+        params.push_back(p);
+        shadow.push_back(p.detach().clone());
+      }
+  }
   for (int it = 0; it < iterations; ++it) {
     WindowSet batch;
     for (int c = 0; c < config.n_critic; ++c) {
@@ -75,6 +88,10 @@ WganReport train_wgan(dynamics::TransitionModel& model, dynamics::WganCritic& cr
     generator_opt.zero_grad();
     generator_loss.backward();
     generator_opt.step();
+    if (!shadow.empty()) {
+      torch::NoGradGuard no_grad;
+      for (std::size_t i = 0; i < shadow.size(); ++i) shadow[i].lerp_(params[i], 1.0 - config.generator_ema);
+    }
     report.generator_loss = generator_loss.item<double>();
     report.iterations = it + 1;
     if (!std::isfinite(report.critic_loss) || !std::isfinite(report.generator_loss))
@@ -89,6 +106,10 @@ WganReport train_wgan(dynamics::TransitionModel& model, dynamics::WganCritic& cr
       metrics->add(step, phase, "w_distance", report.w_distance);
     }
     if (after_iteration) after_iteration(it + 1);
+  }
+  if (!shadow.empty() && iterations > 0) {
+    torch::NoGradGuard no_grad;
+    for (std::size_t i = 0; i < shadow.size(); ++i) params[i].copy_(shadow[i]);
   }
   return report;
 }

@@ -24,6 +24,10 @@ struct WganConfig {
   double beta1 = 0.0, beta2 = 0.9;
   double gp_weight = 10.0;
   int n_critic = 1;
+  // > 0: the generator leaves each train_wgan call as the exponential moving average of its
+  // iterates in that call (shadow = d * shadow + (1 - d) * param after every generator step,
+  // from the starting weights), not as its last iterate. 0 (the code): the last iterate.
+  double generator_ema = 0.0;
 
   template <class V>
   void fields(V& v) {
@@ -36,6 +40,7 @@ struct WganConfig {
     v("beta2", beta2);
     v("gp_weight", gp_weight);
     v("n_critic", n_critic);
+    v("generator_ema", generator_ema);
   }
   void validate(const std::string& prefix) const;
 };
@@ -60,7 +65,8 @@ BatchSource random_batches(WindowSet windows, at::Generator& gen);
 // Fakes are the model's rollouts from the real o_0 under the real actions. Only the
 // parameters held by `generator_opt` change; freezing the drift is the caller's job. Logs
 // critic_loss, generator_loss, gp and w_distance (= critic loss - GP) every `log_every`.
-// `after_iteration`, when set, is called with the number of iterations done after each one.
+// `after_iteration`, when set, is called with the number of iterations done after each one
+// (it sees the raw iterates; with generator_ema the average replaces them when the call ends).
 WganReport train_wgan(dynamics::TransitionModel& model, dynamics::WganCritic& critic, torch::optim::Adam& generator_opt,
                       torch::optim::Adam& critic_opt, const BatchSource& source, int iterations, const WganConfig& config,
                       at::Generator& gen, MetricsLog* metrics, const std::string& phase, std::int64_t step_offset = 0,
