@@ -100,6 +100,11 @@ grep -q '^#SBATCH --array=0-3%2$' "$script" || fail "script array line: $(grep a
 [ -e "$out/slurm/job_id" ] && fail "the dry run submitted"
 sbatch --test-only "$script" >"$tmp/test-only.log" 2>&1 && grep -q "to start at" "$tmp/test-only.log" ||
   { fail "sbatch --test-only refused the script:"; cat "$tmp/test-only.log"; }
+# --cells: the array covers only the selected cells.
+"$ndrl" sweep "$tmp/tiny.yaml" --launcher slurm --out "$out" --cells 1,3 --dry-run >"$tmp/dry13.log" 2>&1 ||
+  { fail "dry run --cells 1,3"; cat "$tmp/dry13.log"; }
+grep -q '^#SBATCH --array=0-1%2$' "$script" || fail "--cells 1,3 array line: $(grep array "$script")"
+[ "$(tr '\n' ' ' <"$out/slurm/array.cells")" = "1 3 " ] || fail "--cells 1,3 array.cells: $(cat "$out/slurm/array.cells")"
 
 "$ndrl" sweep "$tmp/tiny.yaml" --launcher slurm --out "$out" >"$tmp/submit.log" 2>&1 || { fail "submit"; cat "$tmp/submit.log"; }
 job=$(cat "$out/slurm/job_id" 2>/dev/null)

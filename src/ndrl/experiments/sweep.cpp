@@ -796,7 +796,8 @@ int submit_sweep_slurm(const Sweep& sweep, const SlurmOptions& options) {
     if (s.state != CellState::done) todo.push_back(index);
   }
   if (todo.empty()) {
-    std::printf("sweep %s: all %zu selected cells are done\n", sweep.spec.name.c_str(), selected.size());
+    std::printf("sweep %s: all %zu %scells are done\n", sweep.spec.name.c_str(), selected.size(),
+                options.cells.empty() ? "" : "selected ");
     return 0;
   }
   const std::string previous = recorded_job_id(sweep);
