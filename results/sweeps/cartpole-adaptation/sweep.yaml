@@ -1,0 +1,19 @@
+name: cartpole-adaptation
+base: ""
+overrides:
+  {}
+grid:
+  config: [/work/main/configs/cartpole/adaptation-det.yaml, /work/main/configs/cartpole/adaptation-stoch.yaml]
+  seed: [0, 1, 2, 3]
+cells: []
+resources:
+  cpus: 1
+  mem: 4G
+  time: 24:00:00
+  partition: ""
+  gpus: 0
+  max_parallel: 8
+aggregate:
+  bootstrap_resamples: 2000
+  confidence: 0.95
+  seed: 0
