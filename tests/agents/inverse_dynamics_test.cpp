@@ -93,6 +93,30 @@ TEST(InverseDynamics, LearnsTheActionThatReachesTheDesiredNextState) {
   EXPECT_LT((reached - desired).abs().max().item<double>(), 0.02);
 }
 
+// The saturated-action diagnostic: where the desired next states are reachable within the
+// action bounds (a* = 1.5 a_src, |a*| < 0.75) few collected actions sit at +-1; where the source
+// system also has a constant push of 10 (a* = a_src + 10 everywhere) the inverse model can only
+// push to the bound, and most of them end there.
+TEST(InverseDynamics, ReportsTheActionsPinnedAtTheBound) {
+  auto run = [](double source_gain, double source_push) {
+    InverseDynamicsConfig config;
+    config.env_steps = 3000;
+    LinearEnv env(11);
+    InverseDynamics inverse(2, 1, config, 12);
+    torch::optim::Adam opt(inverse->parameters(), torch::optim::AdamOptions(config.lr));
+    const TransitionFn source_model = [=](const at::Tensor& s, const at::Tensor& a) {
+      return linear_step(s, a + source_push / source_gain, source_gain);
+    };
+    const TransitionFn target_model = [](const at::Tensor& s, const at::Tensor& a) { return linear_step(s, a, 1.0); };
+    Rng rng(13);
+    return train_inverse_dynamics(inverse, opt, env, source_policy, source_model, target_model, rng)
+        .saturated_action_fraction;
+  };
+  const double reachable = run(1.5, 0.0), unreachable = run(1.0, 10.0);
+  EXPECT_LT(reachable, 0.05);
+  EXPECT_GT(unreachable, 0.5);
+}
+
 TEST(InverseDynamics, DeltaModeAddsTwiceTheTanhToTheSourceAction) {
   InverseDynamicsConfig config;
   config.delta_action = true;

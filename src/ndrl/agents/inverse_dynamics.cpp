@@ -3,6 +3,8 @@
 #include <torch/torch.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/metrics.hpp"
@@ -80,6 +82,8 @@ InverseTrainReport train_inverse_dynamics(InverseDynamics& inverse, torch::optim
   std::int64_t size = 0, next = 0;
 
   InverseTrainReport report;
+  int saturated = 0, steps_since_log = 0;  // collected actions at the bound since the last log
+  std::int64_t saturated_total = 0;
   envs::Obs obs = target_env.reset();
   report.episodes = 1;
   for (int step = 1; step <= c.env_steps; ++step) {
@@ -98,6 +102,12 @@ InverseTrainReport train_inverse_dynamics(InverseDynamics& inverse, torch::optim
       const double scale = c.noise_start + (c.noise_end - c.noise_start) * progress;
       for (auto& a : action) a = static_cast<float>(std::clamp(a + scale * noise.normal(), -1.0, 1.0));
     }
+    for (float a : action) {
+      const int at_bound = std::abs(a) >= 0.999f ? 1 : 0;
+      saturated += at_bound;
+      saturated_total += at_bound;
+    }
+    steps_since_log += A;
     const auto r = target_env.step(action);
     states[next].copy_(s[0]);
     targets[next].copy_(s_hat[0]);
@@ -116,8 +126,13 @@ InverseTrainReport train_inverse_dynamics(InverseDynamics& inverse, torch::optim
       optimizer.step();
       ++report.updates;
       report.last_loss = loss.item<double>();
-      if (metrics && (report.updates % 100 == 0 || step == c.env_steps))
+      if (metrics && (report.updates % 100 == 0 || step == c.env_steps)) {
         metrics->add(report.updates, phase, "loss", report.last_loss);
+        // A stuck inverse model shows here: its actions pinned at +-1 (tanh saturated).
+        metrics->add(report.updates, phase, "saturated_action_fraction",
+                     static_cast<double>(saturated) / std::max(1, steps_since_log));
+        saturated = steps_since_log = 0;
+      }
     }
     obs = r.obs;
     if (r.terminated || r.truncated) {
@@ -125,6 +140,7 @@ InverseTrainReport train_inverse_dynamics(InverseDynamics& inverse, torch::optim
       ++report.episodes;
     }
   }
+  report.saturated_action_fraction = static_cast<double>(saturated_total) / (static_cast<double>(c.env_steps) * A);
   return report;
 }
 

@@ -101,6 +101,7 @@ struct InverseTrainReport {
   int updates = 0;
   int episodes = 0;        // target episodes begun
   double last_loss = 0.0;  // of the last update
+  double saturated_action_fraction = 0.0;  // of all collected actions, at +-1 (after clipping)
 };
 
 // The interleaved loop of envs-and-cartpole.md §9.4: env_steps steps in `target_env` under the

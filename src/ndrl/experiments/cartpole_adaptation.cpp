@@ -242,8 +242,9 @@ class Adaptation {
     const BatchPolicy source_policy = agents::deterministic_policy(*sources_.policy);
     const auto report = agents::train_inverse_dynamics(inverse, opt, *env, source_policy, source_model, target_model, rng,
                                                        &metrics, cell + "/inverse");
-    logger()->info("{}: inverse model {} env steps, {} updates, loss {:.5g}", cell, report.env_steps, report.updates,
-                   report.last_loss);
+    logger()->info("{}: inverse model {} env steps ({} episodes), {} updates, loss {:.5g}, actions at +-1 {:.1f}%", cell,
+                   report.env_steps, report.episodes, report.updates, report.last_loss,
+                   100 * report.saturated_action_fraction);
     return agents::adapted_policy(inverse, source_policy, source_model);
   }
 
