@@ -225,7 +225,8 @@ TEST(NeuralModels, WganGeneratorEmaIsTheMovingAverageOfTheIterates) {
   EXPECT_TRUE(torch::equal(iterates.back(), last_generator)) << "the average changed the trajectory";
   EXPECT_TRUE(torch::equal(ema_critic, last_critic));
   auto expected = iterates[0].to(torch::kDouble);
-  for (std::size_t k = 1; k < iterates.size(); ++k) expected = decay * expected + (1 - decay) * iterates[k].to(torch::kDouble);
+  for (std::size_t k = 1; k < iterates.size(); ++k)
+    expected = decay * expected + (1 - decay) * iterates[k].to(torch::kDouble);
   EXPECT_LT((ema_generator.to(torch::kDouble) - expected).abs().max().item<double>(), 1e-5);
   // and it is not the last iterate
   EXPECT_GT((ema_generator - last_generator).abs().max().item<double>(), 1e-3);

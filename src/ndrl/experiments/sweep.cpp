@@ -623,8 +623,9 @@ int run_sweep_local(const Sweep& sweep, const LocalOptions& options) {
     }
   }
   const int total = static_cast<int>(selected.size());
-  const std::string of_all =
-      total < static_cast<int>(sweep.cells.size()) ? " (--cells " + options.cells + " of " + std::to_string(sweep.cells.size()) + ")" : "";
+  const std::string of_all = total < static_cast<int>(sweep.cells.size())
+                                 ? " (--cells " + options.cells + " of " + std::to_string(sweep.cells.size()) + ")"
+                                 : "";
   std::printf("sweep %s: %d cells%s (%d done, %zu to run), %d at a time with %d LibTorch threads each; %s\n",
               sweep.spec.name.c_str(), total, of_all.c_str(), done, todo.size(), jobs, threads,
               (sweep.dir / "cells").c_str());
