@@ -64,12 +64,25 @@ rc=$?
 [ "$rc" -eq 2 ] && grep -q "field '--cells' = 4: must be cell indices in \[0, 3\]" "$tmp/picked.log" ||
   { fail "--cells 4: rc=$rc"; cat "$tmp/picked.log"; }
 [ -e "$tmp/picked" ] && fail "a bad --cells created the sweep directory"
-"$ndrl" sweep "$tmp/tiny.yaml" --out "$tmp/picked" --cells 1,3 --jobs 2 >"$tmp/picked.log" 2>&1 ||
+(cd "$tmp" && "$ndrl" sweep tiny.yaml --out picked --cells 1,3 --jobs 2) >"$tmp/picked.log" 2>&1 ||
   { fail "--cells 1,3"; cat "$tmp/picked.log"; }
 for c in 001-seed-1 003-seed-3; do
   [ "$(sed -n 's/^state: //p' "$tmp/picked/cells/$c/sweep-status" 2>/dev/null)" = done ] || fail "--cells 1,3: $c not done"
 done
 for c in 000-seed-0 002-seed-2; do [ -e "$tmp/picked/cells/$c" ] && fail "--cells 1,3 ran $c"; done
+
+# A sweep launched with a relative --out keeps its configs and names nothing outside itself, so
+# it can be moved (or committed) and resumed there, without its sweep file's configs.
+cmp -s "$tmp/picked/configs/transition.yaml" "$root/configs/cartpole/transition.yaml" ||
+  fail "the sweep directory holds no copy of its config"
+leaks=$(grep -rl -F "$tmp" "$tmp/picked")
+[ -z "$leaks" ] || fail "files of the sweep directory name where it was made: $leaks"
+mkdir -p "$tmp/moved" && mv "$tmp/picked" "$tmp/moved/picked"
+(cd "$tmp/moved" && "$ndrl" sweep run-cell picked 0) >"$tmp/moved.log" 2>&1 &&
+  [ "$(sed -n 's/^state: //p' "$tmp/moved/picked/cells/000-seed-0/sweep-status" 2>/dev/null)" = done ] ||
+  { fail "cell 0 of the moved sweep"; cat "$tmp/moved.log"; }
+grep -q "'run' 'picked/configs/transition.yaml'" "$tmp/moved/picked/cells/000-seed-0/stdout.log" ||
+  fail "the moved sweep's cell 0 did not run its copy: $(grep '^====' "$tmp/moved/picked/cells/000-seed-0/stdout.log")"
 
 # Cell 3's directory already holds another run: its ndrl run refuses it (exit 2) at run time.
 mkdir -p "$cells/003-seed-3"

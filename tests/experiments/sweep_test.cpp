@@ -22,7 +22,7 @@ class SweepTest : public ::testing::Test {
                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     write_file_atomic(dir_ / "a.yaml", "experiment: cartpole-transition\nenv: stoch-cartpole\n");
-    write_file_atomic(dir_ / "b.yaml", "experiment: cartpole-transition\nenv: stoch-cartpole\neval_windows: 30\n");
+    write_file_atomic(dir_ / "b.yaml", "experiment: cartpole-transition\nenv: stoch-cartpole\neval_windows: 60\n");
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -143,6 +143,119 @@ TEST_F(SweepTest, SweepDirectoryRefusesAnotherSweepAndReopensTheSame) {
   const std::string index = read_file(dir_ / "sweep" / "sweep.csv");
   EXPECT_EQ(index.substr(0, index.find('\n')), "cell,dir,config,overrides,status,exit_code,attempt,elapsed_s");
   EXPECT_NE(index.find("\n1,cells/001-seed-1,"), std::string::npos) << index;
+}
+
+TEST_F(SweepTest, SweepDirectoryKeepsItsConfigsAndMovesWithThem) {
+  const auto spec = parse("grid: {config: [a.yaml, b.yaml], seed: [0]}\n");
+  const fs::path out = dir_ / "sweep";
+  const Sweep first = open_sweep(spec, out.string(), true);
+  EXPECT_EQ(read_file(out / "configs" / "a.yaml"), read_file(dir_ / "a.yaml"));
+  EXPECT_EQ(read_file(out / "configs" / "b.yaml"), read_file(dir_ / "b.yaml"));
+  EXPECT_EQ(first.cells[1].config, out / "configs" / "b.yaml");
+  // Neither sweep.yaml nor the index names where the configs or the directory were.
+  for (const char* file : {"sweep.yaml", "sweep.csv"}) {
+    const std::string text = read_file(out / file);
+    EXPECT_EQ(text.find(dir_.string()), std::string::npos) << file << ":\n" << text;
+  }
+  EXPECT_NE(read_file(out / "sweep.yaml").find("config: [configs/a.yaml, configs/b.yaml]"), std::string::npos)
+      << read_file(out / "sweep.yaml");
+  EXPECT_NE(read_file(out / "sweep.csv").find("\n1,cells/001-config-b_seed-0,configs/b.yaml,"), std::string::npos);
+
+  // Moved, with the original configs gone: it still opens, on its copies.
+  const fs::path moved = dir_ / "elsewhere" / "sweep";
+  fs::create_directories(moved.parent_path());
+  fs::rename(out, moved);
+  fs::remove(dir_ / "a.yaml");
+  const Sweep loaded = load_sweep(moved);
+  EXPECT_EQ(names(loaded.cells), names(first.cells));
+  EXPECT_EQ(loaded.cells[0].config, moved / "configs" / "a.yaml");
+  EXPECT_TRUE(fs::is_regular_file(loaded.cells[0].config));
+  // Only the directory's copies count: a file of that name in the working directory does not.
+  fs::remove(moved / "configs" / "b.yaml");
+  const fs::path cwd = fs::current_path();
+  fs::current_path(moved.parent_path());
+  fs::create_directories("configs");
+  write_file_atomic("configs/b.yaml", read_file(dir_ / "b.yaml"));
+  std::string error = "<no error>";
+  try {
+    load_sweep(moved);
+  } catch (const BadInput& e) {
+    error = e.what();
+  }
+  fs::current_path(cwd);
+  EXPECT_NE(error.find("field 'grid.config[1]' = configs/b.yaml: must be a config file"), std::string::npos)
+      << error;
+}
+
+TEST_F(SweepTest, ResumingRefusesAConfigChangedSinceTheSweepBegan) {
+  const auto spec = parse("base: a.yaml\ngrid: {seed: [0, 1]}\n");
+  const auto out = (dir_ / "sweep").string();
+  open_sweep(spec, out, true);
+  // Comments and layout are not the config's content.
+  write_file_atomic(dir_ / "a.yaml", "# the same\nexperiment:   cartpole-transition\nenv: stoch-cartpole\n");
+  EXPECT_NO_THROW(open_sweep(spec, out, true));
+  write_file_atomic(dir_ / "a.yaml", "experiment: cartpole-transition\nenv: stoch-cartpole\neval_windows: 70\n");
+  try {
+    open_sweep(spec, out, true);
+    FAIL() << "a changed config was accepted";
+  } catch (const BadInput& e) {
+    EXPECT_NE(std::string(e.what()).find("config " + fs::weakly_canonical(dir_ / "a.yaml").string() +
+                                         " has changed since the sweep in"),
+              std::string::npos)
+        << e.what();
+  }
+  // The copy is what the cells run, unchanged.
+  EXPECT_EQ(read_file(fs::path(out) / "configs" / "a.yaml"),
+            "experiment: cartpole-transition\nenv: stoch-cartpole\n");
+}
+
+TEST_F(SweepTest, ConfigsOfOneFileNameInTwoFoldersStayApart) {
+  // As configs/mujoco/swimmer/sac.yaml and configs/mujoco/hopper/sac.yaml: labelled by their path
+  // below the folder holding both, so their cells are neither aggregated together nor copied
+  // over each other.
+  fs::create_directories(dir_ / "other");
+  write_file_atomic(dir_ / "other" / "a.yaml", "experiment: cartpole-transition\nenv: det-cartpole\n");
+  const auto spec = parse("grid: {config: [a.yaml, other/a.yaml], seed: [0, 1]}\n");
+  const fs::path out = dir_ / "sweep";
+  const Sweep sweep = open_sweep(spec, out.string(), true);
+  EXPECT_EQ(names(sweep.cells), (std::vector<std::string>{"000-config-a_seed-0", "001-config-a_seed-1",
+                                                          "002-config-other_a_seed-0", "003-config-other_a_seed-1"}));
+  EXPECT_EQ(sweep.cells[0].group(), "config=a");
+  EXPECT_EQ(sweep.cells[3].group(), "config=other/a");
+  EXPECT_EQ(read_file(out / "configs" / "a.yaml"), read_file(dir_ / "a.yaml"));
+  EXPECT_EQ(read_file(out / "configs" / "other" / "a.yaml"), read_file(dir_ / "other" / "a.yaml"));
+  EXPECT_EQ(sweep.cells[2].config, out / "configs" / "other" / "a.yaml");
+  EXPECT_EQ(names(load_sweep(out).cells), names(sweep.cells));
+  EXPECT_EQ(load_sweep(out).cells[3].group(), "config=other/a");
+
+  // Only a.yaml against a.yml cannot be told apart by path.
+  write_file_atomic(dir_ / "a.yml", read_file(dir_ / "a.yaml"));
+  try {
+    open_sweep(parse("grid: {config: [a.yaml, a.yml]}\n"), (dir_ / "sweep2").string(), true);
+    FAIL() << "a.yaml and a.yml were accepted";
+  } catch (const BadInput& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'grid.config[1]' = " + fs::weakly_canonical(dir_ / "a.yml").string() +
+                                         ": must not differ from"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "sweep2"));
+}
+
+TEST_F(SweepTest, ADirectoryThatNamedItsConfigsByAbsolutePathIsUpgraded) {
+  const auto spec = parse("base: a.yaml\ngrid: {seed: [0, 1]}\n");
+  const fs::path out = dir_ / "sweep";
+  // What sweeps wrote before they kept their configs: the spec with absolute paths.
+  fs::create_directories(out / "cells");
+  write_file_atomic(out / "sweep.yaml", spec.resolved_yaml());
+  ASSERT_NE(read_file(out / "sweep.yaml").find(dir_.string()), std::string::npos);
+  EXPECT_EQ(load_sweep(out).cells[0].config, fs::weakly_canonical(dir_ / "a.yaml"));  // still readable as it is
+  const Sweep upgraded = open_sweep(spec, out.string(), true);
+  EXPECT_EQ(read_file(out / "sweep.yaml").find(dir_.string()), std::string::npos) << read_file(out / "sweep.yaml");
+  EXPECT_EQ(read_file(out / "configs" / "a.yaml"), read_file(dir_ / "a.yaml"));
+  EXPECT_EQ(names(upgraded.cells), (std::vector<std::string>{"000-seed-0", "001-seed-1"}));
+  EXPECT_EQ(upgraded.cells[1].config, out / "configs" / "a.yaml");
+  EXPECT_NO_THROW(open_sweep(spec, out.string(), true));
 }
 
 TEST_F(SweepTest, CellStatusRoundTrips) {

@@ -52,9 +52,10 @@ std::string flow_text(const YAML::Node& node) {
   return out.c_str();
 }
 
-// A value as a label shows it: a config file by its stem, anything else as flow YAML.
+// A value as a label shows it: a config file by its `label` (set by expand_sweep), anything else
+// as flow YAML.
 std::string value_label(const SweepSetting& s) {
-  if (s.key == kConfigAxis) return fs::path(s.value.Scalar()).stem().string();
+  if (s.key == kConfigAxis) return s.label.empty() ? fs::path(s.value.Scalar()).stem().string() : s.label;
   return s.value.IsScalar() ? s.value.Scalar() : flow_text(s.value);
 }
 
@@ -84,27 +85,120 @@ std::vector<SweepSetting> settings_of(const YAML::Node& map) {
   return out;
 }
 
-// Relative to the current directory, else to the sweep file's directory; absolute in the result.
-std::string resolve_config_path(const std::string& text, const fs::path& origin, const std::string& field) {
+// Where a sweep's relative config paths point. A sweep file's paths are relative to the current
+// directory, else to the file's own directory, and come out absolute. A sweep directory's
+// sweep.yaml names its own copies (configs/<stem>.yaml), relative to that directory only, and
+// they stay relative to it, so the directory can move; an absolute path there (a sweep made
+// before the copies were kept) is taken as it is.
+enum class PathBase { sweep_file, sweep_dir };
+
+std::string resolve_config_path(const std::string& text, const fs::path& origin, const std::string& field,
+                                PathBase base) {
   const fs::path p(text);
   std::vector<fs::path> tried;
   if (p.is_absolute()) {
     tried.push_back(p);
   } else {
-    tried.push_back(fs::current_path() / p);
+    if (base == PathBase::sweep_file) tried.push_back(fs::current_path() / p);
     tried.push_back(origin / p);
   }
-  for (const auto& candidate : tried)
-    if (fs::is_regular_file(candidate)) return fs::weakly_canonical(candidate).string();
+  for (const auto& candidate : tried) {
+    if (!fs::is_regular_file(candidate)) continue;
+    if (base == PathBase::sweep_dir) return candidate.lexically_normal().string();
+    return fs::weakly_canonical(candidate).string();
+  }
   std::string where;
   for (const auto& candidate : tried) where += (where.empty() ? "" : " or ") + candidate.string();
   throw_bad_value(field, text, ("must be a config file (looked for " + where + ")").c_str());
 }
 
-void resolve_config_value(YAML::Node node, const fs::path& origin, const std::string& field) {
-  if (!node.IsScalar()) throw_bad_value(field, flow_text(node), "must be a config file path");
-  node = resolve_config_path(node.Scalar(), origin, field);
+// Calls `f(path, field)` on every config path of a spec (base, the config axis, listed cells'
+// config) and puts back what it returns.
+template <class F>
+void map_config_paths(SweepSpec& spec, F&& f) {
+  if (!spec.base.empty()) spec.base = f(spec.base, std::string("base"));
+  auto map_node = [&](YAML::Node node, const std::string& field) {
+    if (!node.IsScalar()) throw_bad_value(field, flow_text(node), "must be a config file path");
+    node = f(node.Scalar(), field);
+  };
+  if (spec.grid && spec.grid.IsMap())
+    for (auto item : spec.grid)
+      if (item.first.Scalar() == kConfigAxis && item.second.IsSequence())
+        for (std::size_t i = 0; i < item.second.size(); ++i)
+          map_node(item.second[i], "grid.config[" + std::to_string(i) + "]");
+  for (std::size_t i = 0; i < spec.cells.size(); ++i)
+    if (spec.cells[i][kConfigAxis]) map_node(spec.cells[i][kConfigAxis], "cells[" + std::to_string(i) + "].config");
 }
+
+// The deepest directory that holds every one of `paths`.
+fs::path common_directory(const std::vector<std::string>& paths) {
+  fs::path root;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const fs::path dir = fs::path(paths[i]).parent_path();
+    if (i == 0) {
+      root = dir;
+      continue;
+    }
+    fs::path common;
+    for (auto a = root.begin(), b = dir.begin(); a != root.end() && b != dir.end() && *a == *b; ++a, ++b) common /= *a;
+    root = common;
+  }
+  return root;
+}
+
+// A config as labels, cell names and the sweep directory's copies name it: its path below the
+// deepest directory holding all the sweep's configs, without the extension. Configs of one
+// folder are their stems (adaptation-det); swimmer/sac.yaml and hopper/sac.yaml stay apart.
+std::string config_label(const std::string& path, const fs::path& root) {
+  fs::path relative = root.empty() ? fs::path(path) : fs::path(path).lexically_relative(root);
+  if (relative.empty() || *relative.begin() == "..") relative = fs::path(path).filename();
+  return relative.replace_extension().generic_string();
+}
+
+// A spec whose YAML nodes are its own (SweepSpec's copy shares them).
+SweepSpec deep_copy(const SweepSpec& spec) {
+  SweepSpec copy = spec;
+  copy.overrides = YAML::Clone(spec.overrides);
+  copy.grid = YAML::Clone(spec.grid);
+  for (auto& cell : copy.cells) cell = YAML::Clone(cell);
+  return copy;
+}
+
+// Every config path of a spec, in map_config_paths' order.
+std::vector<std::string> config_paths(const SweepSpec& spec) {
+  std::vector<std::string> out;
+  SweepSpec copy = deep_copy(spec);
+  map_config_paths(copy, [&](const std::string& path, const std::string&) {
+    out.push_back(path);
+    return path;
+  });
+  return out;
+}
+
+SweepSpec parse_sweep_text(const std::string& yaml, const std::string& source, const fs::path& origin,
+                           PathBase base) {
+  const Config file = Config::from_string(yaml, source);
+  SweepSpec spec;
+  ConfigReader::read(file.root(), "", spec);
+  if (spec.name.empty()) spec.name = fs::path(source).stem().string();
+  require(spec.name.find('/') == std::string::npos && spec.name != "." && spec.name != "..", "name", spec.name,
+          "must be a plain name (it names the sweep directory)");
+  if (spec.overrides && spec.overrides.IsMap() && spec.overrides[kConfigAxis])
+    throw_bad_value("overrides.config", flow_text(spec.overrides[kConfigAxis]), "set the base config with `base:`");
+  if (spec.grid && spec.grid.IsMap())
+    for (const auto& item : spec.grid)
+      if (!item.second.IsSequence() || item.second.size() == 0)
+        throw_bad_value("grid." + item.first.Scalar(), flow_text(item.second), "must be a non-empty list of values");
+  map_config_paths(spec, [&](const std::string& path, const std::string& field) {
+    return resolve_config_path(path, origin, field, base);
+  });
+  spec.resources.validate();
+  spec.aggregate.validate();
+  return spec;
+}
+
+// A config file as YAML data, without its comments and layout.
+std::string config_content(const fs::path& path) { return yaml_text(YAML::Load(read_file(path))); }
 
 std::string hostname() {
   char buffer[256] = {};
@@ -291,31 +385,7 @@ std::string SweepCell::label() const { return join_labels(varying, false); }
 std::string SweepSpec::resolved_yaml() const { return yaml_text(ConfigWriter::to_yaml(*this)); }
 
 SweepSpec parse_sweep(const std::string& yaml, const std::string& source, const fs::path& origin) {
-  const Config file = Config::from_string(yaml, source);
-  SweepSpec spec;
-  ConfigReader::read(file.root(), "", spec);
-  if (spec.name.empty()) spec.name = fs::path(source).stem().string();
-  require(spec.name.find('/') == std::string::npos && spec.name != "." && spec.name != "..", "name", spec.name,
-          "must be a plain name (it names the sweep directory)");
-  if (!spec.base.empty()) spec.base = resolve_config_path(spec.base, origin, "base");
-  if (spec.overrides && spec.overrides.IsMap() && spec.overrides[kConfigAxis])
-    throw_bad_value("overrides.config", flow_text(spec.overrides[kConfigAxis]), "set the base config with `base:`");
-  if (spec.grid && spec.grid.IsMap()) {
-    for (auto item : spec.grid) {
-      const std::string axis = item.first.Scalar();
-      if (!item.second.IsSequence() || item.second.size() == 0)
-        throw_bad_value("grid." + axis, flow_text(item.second), "must be a non-empty list of values");
-      if (axis == kConfigAxis)
-        for (std::size_t i = 0; i < item.second.size(); ++i)
-          resolve_config_value(item.second[i], origin, "grid.config[" + std::to_string(i) + "]");
-    }
-  }
-  for (std::size_t i = 0; i < spec.cells.size(); ++i)
-    if (spec.cells[i][kConfigAxis])
-      resolve_config_value(spec.cells[i][kConfigAxis], origin, "cells[" + std::to_string(i) + "].config");
-  spec.resources.validate();
-  spec.aggregate.validate();
-  return spec;
+  return parse_sweep_text(yaml, source, origin, PathBase::sweep_file);
 }
 
 SweepSpec read_sweep_file(const fs::path& path) {
@@ -341,6 +411,12 @@ std::vector<SweepCell> expand_sweep(const SweepSpec& spec) {
   std::vector<std::vector<SweepSetting>> listed;
   for (const auto& cell : spec.cells) listed.push_back(settings_of(cell));
   if (listed.empty()) listed.emplace_back();
+
+  const fs::path config_root = common_directory(config_paths(spec));
+  for (auto* list : {&listed, &points})
+    for (auto& settings : *list)
+      for (auto& s : settings)
+        if (s.key == kConfigAxis) s.label = config_label(s.value.Scalar(), config_root);
 
   const std::vector<SweepSetting> fixed = settings_of(spec.overrides);
   const std::size_t total = listed.size() * points.size();
@@ -455,11 +531,18 @@ void write_cell_status(const fs::path& cell_dir, const CellStatus& status) {
   write_file_atomic(cell_status_path(cell_dir), status.to_yaml());
 }
 
+// A cell's config as sweep.yaml names it: relative to the sweep directory when it is inside.
+std::string Sweep::index_config(const SweepCell& cell) const {
+  const fs::path relative = cell.config.lexically_relative(dir);
+  if (relative.empty() || *relative.begin() == "..") return cell.config.string();
+  return relative.string();
+}
+
 void Sweep::write_index() const {
   std::string csv = "cell,dir,config,overrides,status,exit_code,attempt,elapsed_s\n";
   for (const auto& cell : cells) {
     const CellStatus s = read_cell_status(cell_dir(cell));
-    csv += std::to_string(cell.index) + "," + csv_field("cells/" + cell.name) + "," + csv_field(cell.config.string()) +
+    csv += std::to_string(cell.index) + "," + csv_field("cells/" + cell.name) + "," + csv_field(index_config(cell)) +
            "," + csv_field(cell.label()) + "," + state_name(s.state) + "," + std::to_string(s.exit_code) + "," +
            std::to_string(s.attempt) + "," + format_double(std::round(elapsed_s(s) * 10) / 10) + "\n";
   }
@@ -498,24 +581,72 @@ std::vector<int> parse_cell_selection(const std::string& text, int n_cells) {
 Sweep open_sweep(const SweepSpec& spec, const std::string& out, bool create) {
   Sweep sweep;
   sweep.dir = out.empty() ? default_sweep_dir(spec) : fs::path(out);
-  sweep.spec = spec;
-  sweep.cells = expand_sweep(spec);
-  check_sweep_cells(sweep.cells);
-  const std::string resolved = spec.resolved_yaml();
+  check_sweep_cells(expand_sweep(spec));  // from the sweep file's configs, before anything is written
+
+  // The directory keeps a copy of each config as configs/<label>.yaml and its sweep.yaml names
+  // those copies: it does not depend on where the sweep file's configs are, and a config edited
+  // after the sweep began cannot change the cells still to run.
+  std::map<std::string, std::string> copies;  // configs/<label>.yaml -> the config it copies
+  SweepSpec stored = deep_copy(spec);
+  const fs::path config_root = common_directory(config_paths(spec));
+  map_config_paths(stored, [&](const std::string& path, const std::string& field) {
+    const std::string name = "configs/" + config_label(path, config_root) + ".yaml";
+    const auto [it, fresh] = copies.emplace(name, path);
+    if (!fresh && it->second != path)
+      throw_bad_value(field, path, ("must not differ from " + it->second + " only in its extension").c_str());
+    return name;
+  });
+  const std::string resolved = stored.resolved_yaml();
   const fs::path file = sweep.dir / "sweep.yaml";
+  bool write_copies = true;
+  bool upgrade = false;
   if (fs::exists(file)) {
     const std::string existing = read_file(file);
-    if (existing != resolved)
+    if (existing == resolved) {
+      write_copies = false;
+      for (const auto& [name, source] : copies) {
+        const fs::path copy = sweep.dir / name;
+        if (!fs::is_regular_file(copy))
+          throw BadInput("sweep directory '" + sweep.dir.string() + "' lacks " + copy.string() +
+                         ", its copy of " + source + "; restore it, or use another --out");
+        const std::string kept = config_content(copy), now = config_content(source);
+        if (kept != now)
+          throw BadInput("config " + source + " has changed since the sweep in '" + sweep.dir.string() +
+                         "' began (" + first_line_difference(kept, now) + " against its copy " + copy.string() +
+                         "); restore it, or use another --out");
+      }
+    } else if (existing == spec.resolved_yaml()) {
+      upgrade = true;  // made before sweep directories kept their configs: it names the files themselves
+    } else {
       throw BadInput("sweep directory '" + sweep.dir.string() + "' holds another sweep (" +
                      first_line_difference(existing, resolved) + "); use another --out or remove it");
+    }
   } else if (fs::exists(sweep.dir) && !fs::is_directory(sweep.dir)) {
     throw BadInput("sweep directory '" + sweep.dir.string() + "' exists and is not a directory");
   }
   if (create) {
     fs::create_directories(sweep.dir / "cells");
-    if (!fs::exists(file)) write_file_atomic(file, resolved);
-    sweep.write_index();
+    if (write_copies) {
+      // The copies first: sweep.yaml, which makes the directory a sweep, comes last.
+      for (const auto& [name, source] : copies) {
+        fs::create_directories((sweep.dir / name).parent_path());
+        write_file_atomic(sweep.dir / name, read_file(source));
+      }
+      write_file_atomic(file, resolved);
+      if (upgrade)
+        std::printf("sweep %s: %s now names its own copies of the configs (configs/), not %s\n", spec.name.c_str(),
+                    file.c_str(), copies.begin()->second.c_str());
+    }
   }
+  if (create || !write_copies) {
+    sweep.spec = stored;
+    map_config_paths(sweep.spec,
+                     [&](const std::string& name, const std::string&) { return (sweep.dir / name).string(); });
+  } else {
+    sweep.spec = spec;  // a dry run of a sweep not begun yet: the configs it would copy
+  }
+  sweep.cells = expand_sweep(sweep.spec);
+  if (create) sweep.write_index();
   return sweep;
 }
 
@@ -523,7 +654,7 @@ Sweep load_sweep(const fs::path& dir) {
   if (!is_sweep_dir(dir)) throw BadInput("'" + dir.string() + "' is not a sweep directory (no sweep.yaml)");
   Sweep sweep;
   sweep.dir = dir;
-  sweep.spec = parse_sweep(read_file(dir / "sweep.yaml"), (dir / "sweep.yaml").string(), fs::absolute(dir));
+  sweep.spec = parse_sweep_text(read_file(dir / "sweep.yaml"), (dir / "sweep.yaml").string(), dir, PathBase::sweep_dir);
   sweep.cells = expand_sweep(sweep.spec);
   return sweep;
 }
@@ -643,7 +774,9 @@ int run_sweep_local(const Sweep& sweep, const LocalOptions& options) {
   }
 
   const std::string exe = ndrl_executable().string();
-  const std::string sweep_dir = fs::absolute(sweep.dir).string();
+  // As given, not made absolute (the cells share this working directory): a sweep launched with
+  // a relative --out logs relative paths, and its directory holds no trace of where it was made.
+  const std::string sweep_dir = sweep.dir.string();
   std::map<pid_t, int> running;  // supervisor pid -> cell index
   std::vector<int> failed;
   std::size_t next = 0;

@@ -17,8 +17,11 @@
 // cell and the grid is refused as ambiguous.
 //
 // The sweep directory holds sweep.yaml (the resolved sweep: it refuses a different one, as a
-// run directory refuses another config), sweep.csv (the index), cells/<NNN>-<slug>/ (each
-// cell's run directory, plus sweep-status and stdout.log) and slurm/ (script, job id, logs).
+// run directory refuses another config), configs/<label>.yaml (a copy of each config the sweep
+// uses, made when it began; sweep.yaml names these, relative to the directory, so the directory
+// can be moved or committed, and a resumed sweep whose config has changed since is refused),
+// sweep.csv (the index), cells/<NNN>-<slug>/ (each cell's run directory, plus sweep-status and
+// stdout.log) and slurm/ (script, job id, logs).
 // A cell's sweep-status file, written only by the process that runs the cell, is the truth
 // that the local pool, Slurm tasks and `ndrl sweep status` share.
 #pragma once
@@ -72,23 +75,26 @@ struct SweepAggregate {
 struct SweepSetting {
   std::string key;  // dotted, e.g. data.train_windows
   YAML::Node value;
+  std::string label;  // of a config: its path below the sweep's common config folder, no extension
   // key=value as `ndrl run` takes it (the value in YAML flow style).
   std::string assignment() const;
 };
 
 struct SweepCell {
   int index = 0;
-  std::filesystem::path config;         // the base config file (absolute)
+  std::filesystem::path config;         // the base config file (in an opened sweep: its copy in the sweep directory)
   std::vector<SweepSetting> fixed;      // the sweep's `overrides`
   std::vector<SweepSetting> varying;    // from the listed cell and the grid point, in that order
   std::string name;                     // directory name under cells/: <NNN>-<slug of varying>
 
   // Every override, in the order they apply.
   std::vector<std::string> assignments() const;
-  // The varying settings without `seed` (and the base config's stem as config=...): the cells
-  // that differ only in their seed share it. "all" when nothing else varies.
+  // The varying settings without `seed` (a config as config=<label>: its path below the folder
+  // that holds all the sweep's configs, without the extension, e.g. adaptation-det when they
+  // share one folder, swimmer/sac and hopper/sac when not): the cells that differ only in their
+  // seed share it. "all" when nothing else varies.
   std::string group() const;
-  // The varying settings as "k=v k=v" (config as its file stem).
+  // The varying settings as "k=v k=v" (a config as its label).
   std::string label() const;
 };
 
@@ -111,7 +117,7 @@ struct SweepSpec {
     v("resources", resources);
     v("aggregate", aggregate);
   }
-  // The YAML of the resolved spec (absolute paths, every default): the sweep directory's sweep.yaml.
+  // The YAML of the resolved spec (every default; its config paths as they are).
   std::string resolved_yaml() const;
 };
 
@@ -160,16 +166,21 @@ struct Sweep {
   std::filesystem::path cell_dir(const SweepCell& cell) const { return dir / "cells" / cell.name; }
   // Rewrites sweep.csv (cell,dir,config,overrides,status,exit_code,attempt,elapsed_s) from the status files.
   void write_index() const;
+  // The cell's config as the index shows it: relative to the sweep directory when inside it.
+  std::string index_config(const SweepCell& cell) const;
 };
 
 // runs/sweeps/<name>: where `ndrl sweep FILE` puts a sweep without --out (relative to the working directory).
 std::filesystem::path default_sweep_dir(const SweepSpec& spec);
 
 // Checks every cell and picks the directory (`out`, or runs/sweeps/<name>); a directory that
-// holds another resolved sweep is refused. With `create`, makes the directory and writes
-// sweep.yaml and sweep.csv (a rerun of the same sweep reopens it).
+// holds another resolved sweep, or whose copy of a config differs from that config now (as YAML
+// data: comments and layout do not count) is refused. With
+// `create`, makes the directory and writes the config copies, sweep.yaml and sweep.csv (a rerun
+// of the same sweep reopens it). A directory made before sweeps kept their configs (its
+// sweep.yaml names them by absolute path) is upgraded in place.
 Sweep open_sweep(const SweepSpec& spec, const std::string& out, bool create);
-// Reopens an existing sweep directory (from its sweep.yaml).
+// Reopens an existing sweep directory (from its sweep.yaml; the cells' configs are its copies).
 Sweep load_sweep(const std::filesystem::path& dir);
 // True when `dir` holds a sweep (sweep.yaml).
 bool is_sweep_dir(const std::filesystem::path& dir);
