@@ -60,3 +60,6 @@ endif()
 add_test(NAME plot.adaptation_claims
          COMMAND ${NDRL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot/adaptation_claims_test.py ${CMAKE_SOURCE_DIR}/tools/plot)
 set_tests_properties(plot.adaptation_claims PROPERTIES LABELS "plot")
+add_test(NAME plot.sweep_panels
+         COMMAND ${NDRL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot/sweep_panels_test.py ${CMAKE_SOURCE_DIR}/tools/plot)
+set_tests_properties(plot.sweep_panels PROPERTIES LABELS "plot")

@@ -4,8 +4,8 @@ has just written (the numbers are computed in C++; this script only draws them).
 curve_<a>: mean +- std across seeds against x, shaded as in the paper, for the curve metrics
 a/b/c (one panel per c, one line per b and group: W1 per state dim, a line per model), a/b (one
 panel per group, one line per b: returns per setting, a line per policy) and a (one panel per
-env=... setting of the group, one line per rest of the group: learning curves, a line per
-method). A group is the cells that differ only in their seed.
+env=... setting of the group, or per folder of its config label, one line per rest of the group:
+learning curves, a line per method). A group is the cells that differ only in their seed.
 iqm: the interquartile mean with its bootstrap interval for every scalar metric that is not a
 point of a curve (e.g. each policy's return), one row per (group, metric).
 """
@@ -29,11 +29,19 @@ def parse_args():
     return args
 
 
-def env_of(group):
-    for setting in group.split(" "):
-        if setting.startswith("env="):
-            return setting[4:]
-    return None
+def panel_and_line(group):
+    """Where a learning curve of `group` goes: the panel is its env=... setting, else the folder of
+    its config label (config=hopper-no-pos/sac: panel hopper-no-pos, line sac), else one panel;
+    the line is the rest of the group."""
+    settings = group.split(" ") if group else []
+    for i, s in enumerate(settings):
+        if s.startswith("env="):
+            return s[4:], " ".join(settings[:i] + settings[i + 1:]) or "all"
+    for i, s in enumerate(settings):
+        if s.startswith("config=") and "/" in s:
+            folder, name = s[len("config="):].rsplit("/", 1)
+            return folder, " ".join(settings[:i] + [name] + settings[i + 1:])
+    return "", group or "all"
 
 
 def draw_curves(rows, out_dir):
@@ -46,10 +54,8 @@ def draw_curves(rows, out_dir):
             panel, line = parts[-1], " ".join(["/".join(parts[1:-1]), group]).strip()
         elif len(parts) == 2:  # return/<policy>: a panel per group (e.g. setting), a line per policy
             panel, line = group, parts[1]
-        else:  # return (a learning curve): a panel per env, a line per group (e.g. method)
-            env = env_of(group)
-            panel = env or ""
-            line = " ".join(s for s in group.split(" ") if not s.startswith("env=")) or "all"
+        else:  # return (a learning curve): a panel per env setting, a line per method
+            panel, line = panel_and_line(group)
         figures.setdefault(figure, OrderedDict()).setdefault(panel, OrderedDict()).setdefault(line, []).append(
             (float(r["x"]), float(r["mean"]), float(r["std"])))
     for figure, panels in figures.items():
