@@ -87,7 +87,7 @@ std::vector<SweepSetting> settings_of(const YAML::Node& map) {
 
 // Where a sweep's relative config paths point. A sweep file's paths are relative to the current
 // directory, else to the file's own directory, and come out absolute. A sweep directory's
-// sweep.yaml names its own copies (configs/<stem>.yaml), relative to that directory only, and
+// sweep.yaml names its own copies (configs/<label>.yaml), relative to that directory only, and
 // they stay relative to it, so the directory can move; an absolute path there (a sweep made
 // before the copies were kept) is taken as it is.
 enum class PathBase { sweep_file, sweep_dir };
