@@ -75,7 +75,7 @@ void flatten(const YAML::Node& value, const std::string& key, std::vector<SweepS
     for (const auto& item : value) flatten(item.second, key + "." + item.first.Scalar(), out);
     return;
   }
-  out.push_back({key, YAML::Clone(value)});
+  out.push_back({key, YAML::Clone(value), ""});
 }
 
 std::vector<SweepSetting> settings_of(const YAML::Node& map) {
