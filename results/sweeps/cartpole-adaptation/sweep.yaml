@@ -3,7 +3,7 @@ base: ""
 overrides:
   {}
 grid:
-  config: [/work/main/configs/cartpole/adaptation-det.yaml, /work/main/configs/cartpole/adaptation-stoch.yaml]
+  config: [configs/adaptation-det.yaml, configs/adaptation-stoch.yaml]
   seed: [0, 1, 2, 3]
 cells: []
 resources:
