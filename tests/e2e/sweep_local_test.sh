@@ -182,6 +182,30 @@ flock "$twin/cells/000-seed-0/run.lock" "$ndrl" sweep run-cell "$twin" 0 >"$tmp/
   fail "run-cell on a locked cell: $(cat "$tmp/busy.log")"
 cmp -s "$tmp/twin0.status" "$twin/cells/000-seed-0/sweep-status" || fail "run-cell on a locked cell changed its status"
 
+# sweep status on a running cell: its time so far, and the last line its run logged. A stand-in
+# process named like run-cell holds the cell, as a live `ndrl sweep run-cell` would.
+(exec -a ndrl-sweep-run-cell sleep 60) &
+holder=$!
+cat >"$twin/cells/001-seed-1/sweep-status" <<EOF
+state: running
+exit_code: 0
+signal: 0
+host: $(hostname)
+pid: $holder
+attempt: 2
+started_unix: $(($(date +%s) - 300))
+finished_unix: 0
+slurm_job: ""
+EOF
+printf '[2026-12-14 16:00:00.000] info cell 3/5 done (L = 1.2, ode)\n' >>"$twin/cells/001-seed-1/log.txt"
+"$ndrl" sweep status "$twin" >"$tmp/status-running.log" 2>&1
+row=$(grep '^1  *001-seed-1 ' "$tmp/status-running.log")
+case "$row" in
+  *" running "*" 5.0 min  cell 3/5 done (L = 1.2, ode)") ;;
+  *) fail "status row of a running cell: '$row', want its 5.0 min so far and its last log line" ;;
+esac
+kill "$holder" 2>/dev/null
+
 # Aggregation: summary.csv's row for W1 of the N-ODE's x at t=3, recomputed from the four
 # cells' distribution_match.csv (mean, population std, IQM of 4 = mean of the middle two).
 if "$ndrl" plot "$out" >"$tmp/plot.log" 2>&1; then

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <thread>
@@ -967,6 +968,31 @@ int submit_sweep_slurm(const Sweep& sweep, const SlurmOptions& options) {
   return 0;
 }
 
+namespace {
+
+// The last line a cell's run wrote to its log.txt, without its time stamp and level: how far a
+// running cell has got ("" without a log).
+std::string last_log_message(const fs::path& cell_dir) {
+  std::ifstream in(cell_dir / "log.txt", std::ios::binary);
+  if (!in) return "";
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff tail = std::min<std::streamoff>(size, 4096);
+  in.seekg(size - tail);
+  std::string text(static_cast<std::size_t>(tail), '\0');
+  in.read(text.data(), tail);
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  std::string line = text.substr(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
+  if (!line.empty() && line[0] == '[') {
+    const auto stamp_end = line.find("] ");
+    const auto level_end = stamp_end == std::string::npos ? stamp_end : line.find(' ', stamp_end + 2);
+    if (level_end != std::string::npos) line = line.substr(level_end + 1);
+  }
+  return line;
+}
+
+}  // namespace
+
 int print_sweep_status(const Sweep& sweep) {
   // Slurm's view of the recorded job, per cell: squeue (-r: one line per array task, pending
   // ones included) for queued and running tasks, sacct (when accounting is on) for the rest.
@@ -1006,11 +1032,18 @@ int print_sweep_status(const Sweep& sweep) {
     const CellStatus s = read_cell_status(sweep.cell_dir(cell));
     ++counts[s.state];
     std::string note;
+    std::string elapsed = s.finished_unix > 0 ? format_duration(elapsed_s(s)) : "-";
+    const bool gone =
+        s.state == CellState::running && s.slurm_job.empty() && !running_here(s) && s.host == hostname();
     if (const auto it = slurm_state.find(cell.index); it != slurm_state.end()) note = "slurm " + it->second;
-    else if (s.state == CellState::running && s.slurm_job.empty() && !running_here(s) && s.host == hostname())
-      note = "its process is gone (interrupted; a rerun resumes it)";
+    else if (gone) note = "its process is gone (interrupted; a rerun resumes it)";
+    if (s.state == CellState::running && !gone) {
+      if (s.started_unix > 0) elapsed = format_duration(now_unix() - s.started_unix);  // so far
+      const std::string last = last_log_message(sweep.cell_dir(cell));
+      if (!last.empty()) note += (note.empty() ? "" : "; ") + last;
+    }
     std::printf("%-5d %-40s %-11s %5d %7d %9s  %s\n", cell.index, cell.name.c_str(), state_name(s.state), s.exit_code,
-                s.attempt, s.finished_unix > 0 ? format_duration(elapsed_s(s)).c_str() : "-", note.c_str());
+                s.attempt, elapsed.c_str(), note.c_str());
   }
   std::printf("%zu cells:", sweep.cells.size());
   for (auto state : {CellState::done, CellState::running, CellState::failed, CellState::interrupted, CellState::pending})

@@ -219,8 +219,9 @@ std::string slurm_script(const Sweep& sweep, const std::vector<int>& cells, cons
 inline constexpr int kCellBusyExit = 75;  // EX_TEMPFAIL
 int run_sweep_cell(const Sweep& sweep, int index, int threads, const std::string& log_level);
 
-// `ndrl sweep status DIR`: every cell's state, with Slurm's view where a job was submitted and
-// squeue/sacct exist; refreshes sweep.csv. Returns 0.
+// `ndrl sweep status DIR`: every cell's state (a running one with its time so far and its last
+// log line), with Slurm's view where a job was submitted and squeue/sacct exist; refreshes
+// sweep.csv. Returns 0.
 int print_sweep_status(const Sweep& sweep);
 
 }  // namespace ndrl::experiments
