@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "ndrl/agents/sac_cartpole_loop.hpp"
@@ -37,6 +41,27 @@ TEST(CartpoleAdaptationConfig, SettingsGiveTheSpecSweepsAndSources) {
             "stoch-cartpole");
 }
 
+// A stochastic run saves its source N-ODE and N-SDE together (model sde); a run that reuses them
+// for the N-ODE and ensemble policies only must load them in that layout, not as a lone N-ODE.
+TEST(CartpoleAdaptationConfig, ReusedSourcesKeepTheModelKindTheyWereSavedAs) {
+  EXPECT_EQ(resolve_cartpole_adaptation_config(YAML::Load("{setting: stochastic, policies: [ode, ens]}")).fit.model,
+            "ode");
+  const auto dir = std::filesystem::temp_directory_path() / ("ndrl-adaptation-sources-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream(dir / "config.yaml") << "experiment: cartpole-adaptation\nsetting: stochastic\nmodel: sde\n";
+  }
+  const std::string reuse = "{setting: stochastic, policies: [ode, ens], sources_from: '" + dir.string() + "'}";
+  EXPECT_EQ(resolve_cartpole_adaptation_config(YAML::Load(reuse)).fit.model, "sde");
+  {
+    std::ofstream(dir / "config.yaml") << "experiment: cartpole-adaptation\nsetting: deterministic\nmodel: ode\n";
+  }
+  EXPECT_EQ(resolve_cartpole_adaptation_config(YAML::Load(reuse)).fit.model, "ode");
+  std::filesystem::remove_all(dir);
+  // Given explicitly, sde is allowed without the sde policy.
+  EXPECT_EQ(resolve_cartpole_adaptation_config(YAML::Load("{policies: [source, ode], model: sde}")).fit.model, "sde");
+}
+
 TEST(CartpoleAdaptationConfig, BadValuesNameTheField) {
   auto message = [](const char* yaml) {
     try {
@@ -51,6 +76,8 @@ TEST(CartpoleAdaptationConfig, BadValuesNameTheField) {
   EXPECT_NE(message("pole_lengths: [-1]").find("pole_lengths"), std::string::npos);
   EXPECT_NE(message("target_env: hopper-gauss-wind").find("target_env"), std::string::npos);
   EXPECT_NE(message("{setting: stochastic, model: ode}").find("model"), std::string::npos);
+  EXPECT_NE(message("{policies: [ode], model: lode}").find("field 'model' = lode: must be ode, or sde"),
+            std::string::npos);
   EXPECT_NE(message("inverse: {batch: 0}").find("inverse.batch"), std::string::npos);
   EXPECT_NE(message("remap: {widht: 3}").find("widht"), std::string::npos);
 }

@@ -43,8 +43,11 @@ void CartpoleAdaptationConfig::validate() const {
   require_one_of("setting", setting, {"deterministic", "stochastic"});
   fit.validate();
   const bool needs_sde = std::find(policies.begin(), policies.end(), "sde") != policies.end();
-  require(fit.model == (needs_sde ? "sde" : "ode"), "model", fit.model,
-          needs_sde ? "must be sde when policies include sde" : "must be ode unless policies include sde");
+  if (needs_sde)
+    require(fit.model == "sde", "model", fit.model, "must be sde when policies include sde");
+  else
+    require(fit.model == "ode" || fit.model == "sde", "model", fit.model,
+            "must be ode, or sde (the N-ODE with an N-SDE, as a stochastic run's sources are saved)");
   const auto target = envs::make_env(target_env, target_env_options, 0);
   require(target->spec().family == "cartpole", "target_env", target_env, "must be a CartPole env with a pole_length");
   require(!pole_lengths.empty(), "pole_lengths", "[]", "must name at least one pole length");
@@ -375,6 +378,21 @@ class Adaptation {
 
 }  // namespace
 
+namespace {
+
+// The source models' kind (ode or sde) of the run directory named by sources_from, from its
+// config.yaml; ode when there is none (or no run is reused).
+std::string source_run_model(const std::string& sources_from) {
+  if (sources_from.empty()) return "ode";
+  const auto file = std::filesystem::path(sources_from) / "config.yaml";
+  if (!std::filesystem::is_regular_file(file)) return "ode";
+  const YAML::Node config = YAML::LoadFile(file.string());
+  const std::string model = config["model"] && config["model"].IsScalar() ? config["model"].Scalar() : "ode";
+  return model == "sde" ? "sde" : "ode";
+}
+
+}  // namespace
+
 CartpoleAdaptationConfig resolve_cartpole_adaptation_config(const YAML::Node& yaml) {
   CartpoleAdaptationConfig c;
   if (yaml && yaml["setting"] && yaml["setting"].IsScalar()) c.setting = yaml["setting"].Scalar();
@@ -398,7 +416,9 @@ CartpoleAdaptationConfig resolve_cartpole_adaptation_config(const YAML::Node& ya
   c.ens_adapt_fit = c.fit.ens_fit;
   ConfigReader::read(yaml, "", c);
   const bool needs_sde = has(c.policies, "sde");
-  if (!(yaml && yaml["model"])) c.fit.model = needs_sde ? "sde" : "ode";
+  // Reused sources are loaded as they were saved: a stochastic run's source-models.pt holds the
+  // N-ODE and the N-SDE, whichever policies this run evaluates.
+  if (!(yaml && yaml["model"])) c.fit.model = needs_sde ? "sde" : source_run_model(c.sources_from);
   c.source_loop.seed = c.fit.seed;
   c.validate();
   return c;
