@@ -184,8 +184,9 @@ cmp -s "$tmp/twin0.status" "$twin/cells/000-seed-0/sweep-status" || fail "run-ce
 
 # sweep status on a running cell: its time so far, and the last line its run logged. A stand-in
 # process named like run-cell holds the cell, as a live `ndrl sweep run-cell` would.
-(exec -a ndrl-sweep-run-cell sleep 60) &
+(exec -a ndrl-sweep-run-cell sleep 600) &
 holder=$!
+t0=$(date +%s)
 cat >"$twin/cells/001-seed-1/sweep-status" <<EOF
 state: running
 exit_code: 0
@@ -193,17 +194,22 @@ signal: 0
 host: $(hostname)
 pid: $holder
 attempt: 2
-started_unix: $(($(date +%s) - 300))
+started_unix: $((t0 - 300))
 finished_unix: 0
 slurm_job: ""
 EOF
 printf '[2026-12-14 16:00:00.000] info cell 3/5 done (L = 1.2, ode)\n' >>"$twin/cells/001-seed-1/log.txt"
 "$ndrl" sweep status "$twin" >"$tmp/status-running.log" 2>&1
+t1=$(date +%s)
 row=$(grep '^1  *001-seed-1 ' "$tmp/status-running.log")
 case "$row" in
-  *" running "*" 5.0 min  cell 3/5 done (L = 1.2, ode)") ;;
-  *) fail "status row of a running cell: '$row', want its 5.0 min so far and its last log line" ;;
+  *" running "*" min  cell 3/5 done (L = 1.2, ode)") ;;
+  *) fail "status row of a running cell: '$row', want its time so far and its last log line" ;;
 esac
+# The time so far, to 0.1 min: 300 s plus however long this took, t1 - t0 (+1 for whole seconds).
+minutes=$(printf '%s' "$row" | cut -c74-82 | sed 's/ min$//')
+awk -v m="$minutes" -v extra=$((t1 - t0 + 1)) 'BEGIN { exit !(m * 60 >= 300 - 3 && m * 60 <= 300 + extra + 3) }' ||
+  fail "running cell's time so far is '$minutes' min, want 300 s to $((300 + t1 - t0 + 1)) s"
 kill "$holder" 2>/dev/null
 
 # Aggregation: summary.csv's row for W1 of the N-ODE's x at t=3, recomputed from the four
