@@ -982,7 +982,8 @@ std::string last_log_message(const fs::path& cell_dir) {
   std::string text(static_cast<std::size_t>(tail), '\0');
   in.read(text.data(), tail);
   while (!text.empty() && text.back() == '\n') text.pop_back();
-  std::string line = text.substr(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
+  const auto newline = text.rfind('\n');
+  std::string line = newline == std::string::npos ? text : text.substr(newline + 1);
   if (!line.empty() && line[0] == '[') {
     const auto stamp_end = line.find("] ");
     const auto level_end = stamp_end == std::string::npos ? stamp_end : line.find(' ', stamp_end + 2);
