@@ -57,6 +57,18 @@ TEST(CartpoleAdaptationConfig, ReusedSourcesKeepTheModelKindTheyWereSavedAs) {
     std::ofstream(dir / "config.yaml") << "experiment: cartpole-adaptation\nsetting: deterministic\nmodel: ode\n";
   }
   EXPECT_EQ(resolve_cartpole_adaptation_config(YAML::Load(reuse)).fit.model, "ode");
+  // A reused run whose config.yaml is not YAML is bad input naming the field and the file.
+  {
+    std::ofstream(dir / "config.yaml") << "model: [sde\n";
+  }
+  try {
+    resolve_cartpole_adaptation_config(YAML::Load(reuse));
+    ADD_FAILURE() << "a malformed config.yaml in sources_from was accepted";
+  } catch (const BadInput& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("sources_from: ", 0), 0U) << what;
+    EXPECT_NE(what.find((dir / "config.yaml").string()), std::string::npos) << what;
+  }
   std::filesystem::remove_all(dir);
   // Given explicitly, sde is allowed without the sde policy.
   EXPECT_EQ(resolve_cartpole_adaptation_config(YAML::Load("{policies: [source, ode], model: sde}")).fit.model, "sde");

@@ -376,18 +376,22 @@ class Adaptation {
   dynamics::ModelDims dims_;
 };
 
-}  // namespace
-
-namespace {
-
 // The source models' kind (ode or sde) of the run directory named by sources_from, from its
 // config.yaml; ode when there is none (or no run is reused).
 std::string source_run_model(const std::string& sources_from) {
   if (sources_from.empty()) return "ode";
   const auto file = std::filesystem::path(sources_from) / "config.yaml";
   if (!std::filesystem::is_regular_file(file)) return "ode";
-  const YAML::Node config = YAML::LoadFile(file.string());
-  const std::string model = config["model"] && config["model"].IsScalar() ? config["model"].Scalar() : "ode";
+  YAML::Node config;
+  try {
+    config = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    throw BadInput("sources_from: '" + file.string() + "' is not valid YAML (" + e.what() +
+                   "); name a run directory that cartpole-adaptation wrote");
+  }
+  const std::string model = config.IsMap() && config["model"] && config["model"].IsScalar()
+                                ? config["model"].Scalar()
+                                : "ode";
   return model == "sde" ? "sde" : "ode";
 }
 
