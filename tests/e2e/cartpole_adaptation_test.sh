@@ -58,7 +58,7 @@ cmp -s "$tmp/first.csv" "$tmp/run/adaptation.csv" || fail "the resume of an olde
 [ $? -eq 2 ] || fail "a different config in the same run directory was not refused with status 2"
 
 if "$ndrl" plot "$tmp/run" >"$tmp/plot" 2>&1; then
-  for f in adaptation.png adaptation.pdf data_efficiency.png claims.txt claims.csv; do
+  for f in adaptation.png adaptation.pdf data_efficiency.png claims.txt claims.csv adaptation_summary.csv; do
     [ -s "$tmp/run/figures/$f" ] || fail "figure $f missing"
   done
 else

@@ -31,6 +31,19 @@ def verdict(curves, start):
     return found[0]
 
 
+class AdaptationSummary(unittest.TestCase):
+    def test_points_are_the_mean_and_spread_over_seeds(self):
+        curves = {("stochastic", "scratch"): {3.0: [100.0, 300.0]},
+                  ("stochastic", "ode"): {3.0: [500.0, 400.0, 300.0], 2.8: [250.0]},
+                  ("deterministic", "source"): {1.0: [500.0]}}
+        rows = adaptation.summary_rows(curves)
+        # std over 500, 400, 300 (population): sqrt((100^2 + 0 + 100^2) / 3) = 81.65
+        self.assertEqual(rows, [["deterministic", "1", "source", 1, "500.00", "0.00", "500.00", "500.00"],
+                                ["stochastic", "2.8", "ode", 1, "250.00", "0.00", "250.00", "250.00"],
+                                ["stochastic", "3", "ode", 3, "400.00", "81.65", "300.00", "500.00"],
+                                ["stochastic", "3", "scratch", 2, "200.00", "100.00", "100.00", "300.00"]])
+
+
 class AdaptationClaims(unittest.TestCase):
     flat = [500.0] * 8
     falling = [500, 480, 450, 420, 380, 330, 290, 250]  # the paper's picture of the source policy

@@ -10,14 +10,16 @@ from scratch on the same 2k and on far more target data. claims.txt / claims.csv
 decline needs a rank trend and a fitted drop of more than DROP. "Nearly identical" allows no
 length apart by more than CLOSE; the stochastic ensemble's "comparable, with occasional drops"
 allows DROPS such lengths. The adaptation gain (item 8) is an adapted policy's mean margin over
-the source, compared between the settings.
+the source, compared between the settings. adaptation_summary.csv: the figure's points, one row
+per (setting, pole length, policy): the seeds, the mean over seeds of the per-seed mean returns,
+their std over seeds (population, as shaded) and the lowest and highest seed.
 """
 from collections import defaultdict
 import os
 
 import numpy as np
 
-from common import Claims, parse_args, plt, read_csv, save, spearman
+from common import Claims, parse_args, plt, read_csv, save, spearman, write_csv_atomic
 
 NAMES = {"source": "non-adapted source", "ode": "N-ODE adapted", "sde": "N-SDE drift adapted",
          "ens": "ensemble adapted", "scratch": "SAC from scratch (2k)"}
@@ -82,7 +84,27 @@ def main():
             ax.set_title(f"{setting}: the augmented target model, {len(efficiency[keys[0]])} seed(s)", fontsize=9)
         fig.tight_layout()
         save(fig, args.out, "data_efficiency")
+    write_csv_atomic(os.path.join(args.out, "adaptation_summary.csv"), SUMMARY_HEADER, summary_rows(curves))
+    print(os.path.join(args.out, "adaptation_summary.csv"))
     claims_of(curves, efficiency, args.run_dirs).write(args.out)
+
+
+SUMMARY_HEADER = ["setting", "pole_length", "policy", "seeds", "mean_return", "std_over_seeds", "min_seed",
+                  "max_seed"]
+
+
+def summary_rows(curves):
+    """The figure's points: (setting, L, policy, seeds, mean, std, min, max) of the per-seed mean
+    returns, sorted by setting, L and the figure's policy order."""
+    order = list(NAMES)
+    rows = []
+    for (setting, policy), by_length in curves.items():
+        for L, values in by_length.items():
+            v = np.asarray(values, float)
+            rows.append([setting, f"{L:g}", policy, len(v), f"{v.mean():.2f}", f"{v.std():.2f}", f"{v.min():.2f}",
+                         f"{v.max():.2f}"])
+    rows.sort(key=lambda r: (r[0], float(r[1]), order.index(r[2]) if r[2] in order else len(order)))
+    return rows
 
 
 RANGES = {"deterministic": (1.8, 3.2), "stochastic": (2.6, 3.8)}  # the lengths of Fig. 4a and 4b

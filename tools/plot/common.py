@@ -52,13 +52,16 @@ class Claims:
         for claim, verdict, measured in self.rows:
             lines += [f"[{verdict}] {claim}", f"    {measured}"]
         _write_atomic(os.path.join(out_dir, "claims.txt"), "\n".join(lines) + "\n")
-        path = os.path.join(out_dir, "claims.csv")
-        with open(path + ".tmp", "w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(["claim", "verdict", "measured"])
-            w.writerows(self.rows)
-        os.replace(path + ".tmp", path)
+        write_csv_atomic(os.path.join(out_dir, "claims.csv"), ["claim", "verdict", "measured"], self.rows)
         print(os.path.join(out_dir, "claims.txt"))
+
+
+def write_csv_atomic(path, header, rows):
+    with open(path + ".tmp", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+    os.replace(path + ".tmp", path)
 
 
 def _write_atomic(path, text):
