@@ -26,6 +26,9 @@ namespace {
 
 using namespace ndrl;
 
+// Upper bound of --episodes: far beyond any experiment, well below where counters overflow.
+constexpr int kMaxEpisodes = 10'000'000;
+
 // env options from trailing key=value arguments, e.g. fluid_density=1
 YAML::Node options_from(const std::vector<std::string>& assignments) {
   Config config;
@@ -53,7 +56,7 @@ int cmd_envs() {
 struct RolloutArgs {
   std::string env = "all";
   int episodes = 10;
-  std::uint64_t seed = 0;
+  std::string seed = "0";
   std::string policy = "random";
   std::string actions_csv;
   std::string trajectory_csv;
@@ -66,19 +69,29 @@ int cmd_rollout(const RolloutArgs& args) {
   if (args.env == "all" && (!args.actions_csv.empty() || !args.trajectory_csv.empty() || !args.env_options.empty()))
     throw BadInput("--actions, --trajectory and env options need one --env NAME, not 'all'");
   const YAML::Node options = options_from(args.env_options);
+  const std::uint64_t seed = parse_u64("--seed", args.seed);
+  if (args.episodes < 1 || args.episodes > kMaxEpisodes)
+    throw_bad_value("episodes", std::to_string(args.episodes), ("must be in [1, " + std::to_string(kMaxEpisodes) + "]").c_str());
+  if (!args.trajectory_csv.empty()) require_writable_file("--trajectory", args.trajectory_csv);
   std::printf("%-26s %8s %10s %10s %10s %10s\n", "env", "episodes", "mean_ret", "std_ret", "mean_len", "terminated");
   for (const auto& name : names) {
-    auto env = envs::make_env(name, options, args.seed);
+    auto env = envs::make_env(name, options, seed);
     envs::RolloutOptions ro;
     ro.episodes = args.episodes;
-    ro.seed = args.seed;
+    ro.seed = seed;
     ro.policy = args.policy;
     if (!args.actions_csv.empty()) {
       ro.policy = "replay";
       ro.actions = envs::read_action_csv(args.actions_csv, env->spec().act_dim);
     }
     std::unique_ptr<envs::TrajectoryRecorder> recorder;
-    if (!args.trajectory_csv.empty()) recorder = std::make_unique<envs::TrajectoryRecorder>(env->spec());
+    if (!args.trajectory_csv.empty()) {
+      // The recorded text, about 12 bytes a number, must fit in memory.
+      const auto& spec = env->spec();
+      require_fits_in_memory("episodes", std::to_string(args.episodes),
+                             12.0 * args.episodes * spec.max_episode_steps * (spec.obs_dim + spec.act_dim + 5));
+      recorder = std::make_unique<envs::TrajectoryRecorder>(env->spec());
+    }
     const auto episodes = envs::run_rollouts(*env, ro, recorder.get());
     double sum = 0, sq = 0, len = 0;
     int terminated = 0;
@@ -137,8 +150,8 @@ int cmd_doctor(int threads) {
 struct FitModelArgs {
   std::string env = "stoch-cartpole";
   std::string model = "ode";
-  int steps = 0;
-  std::uint64_t seed = 0;
+  int steps = 0;  // 0: not given
+  std::string seed = "0";
   std::string out;
   std::vector<std::string> overrides;
 };
@@ -147,7 +160,7 @@ int cmd_fit_model(const FitModelArgs& args) {
   Config config;
   config.apply_override("env=" + args.env);
   config.apply_override("model=" + args.model);
-  config.apply_override("seed=" + std::to_string(args.seed));
+  config.apply_override("seed=" + std::to_string(parse_u64("--seed", args.seed)));
   if (args.steps > 0) config.apply_override("max_updates=" + std::to_string(args.steps));
   config.apply_overrides(args.overrides);
   const auto resolved = experiments::resolve_fit_model_config(config.root());
@@ -276,7 +289,8 @@ int main(int argc, char** argv) {
       "rollout", "Run episodes with a fixed policy and print returns and lengths (random policy on every env by default)");
   rollout_cmd->add_option("--env", rollout.env, "Env name (see `ndrl envs`), or all")->capture_default_str();
   rollout_cmd->add_option("--episodes", rollout.episodes, "Episodes per env")->capture_default_str();
-  rollout_cmd->add_option("--seed", rollout.seed, "Seed of the env streams and the random policy")->capture_default_str();
+  rollout_cmd->add_option("--seed", rollout.seed, "Seed of the env streams and the random policy, in [0, 2^64)")
+      ->capture_default_str();
   rollout_cmd->add_option("--policy", rollout.policy, "random (uniform in the action bounds) or zero")
       ->capture_default_str()
       ->check(CLI::IsMember({"random", "zero"}));
@@ -293,14 +307,15 @@ int main(int argc, char** argv) {
       "its windows and schedule; MuJoCo: the warm-up and first model round); writes metrics.csv and a checkpoint");
   fit_cmd->add_option("--env", fit.env, "Env name (see `ndrl envs`)")->capture_default_str();
   fit_cmd->add_option("--model", fit.model, "ode, sde, lode, lsde or ens")->capture_default_str();
-  fit_cmd->add_option("--steps", fit.steps, "Cap every training phase at N updates (default: the paper's budget)");
-  fit_cmd->add_option("--seed", fit.seed, "Seed of data, initialisation and training")->capture_default_str();
+  fit_cmd->add_option("--steps", fit.steps, "Cap every training phase at N updates, N >= 1 (default: the paper's budget)")
+      ->check(CLI::Range(1, 1'000'000'000));
+  fit_cmd->add_option("--seed", fit.seed, "Seed of data, initialisation and training, in [0, 2^64)")->capture_default_str();
   fit_cmd->add_option("--out", fit.out, "Run directory (default runs/fit-<model>-<env>-<seed>)");
   fit_cmd->add_option("overrides", fit.overrides,
                       "Config overrides key=value, e.g. data.train_windows=2000 ode.width=64 env_options.fluid_density=1");
 
   experiments::SampleOptions sample;
-  std::string sample_model_dir, sample_actions, sample_out;
+  std::string sample_model_dir, sample_actions, sample_out, sample_seed = "0";
   auto* sample_cmd = app.add_subcommand(
       "sample",
       "Roll a trained model (a fit-model run directory) and the real env from the same reset states under the same "
@@ -308,8 +323,11 @@ int main(int argc, char** argv) {
   sample_cmd->add_option("--model", sample_model_dir, "Run directory of ndrl fit-model")->required();
   sample_cmd->add_option("--episodes", sample.episodes, "Paths to sample")->capture_default_str();
   sample_cmd->add_option("--horizon", sample.horizon, "States per path, the reset state included")->capture_default_str();
-  sample_cmd->add_option("--seed", sample.seed, "Seed of resets, random actions and model noise")->capture_default_str();
-  sample_cmd->add_option("--actions", sample_actions, "Replay this action CSV (t,action_0,...) instead of random actions");
+  sample_cmd->add_option("--seed", sample_seed, "Seed of resets, random actions and model noise, in [0, 2^64)")
+      ->capture_default_str();
+  sample_cmd->add_option("--actions", sample_actions,
+                         "Replay this action CSV (t,action_0,...) instead of random actions; actions outside the env's "
+                         "bounds are clipped to them, for the env and the model alike");
   sample_cmd->add_option("--out", sample_out, "Output CSV")->required();
 
   std::string run_config, run_out;
@@ -341,8 +359,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"local", "slurm"}));
   sweep_cmd->add_option("--jobs", sweep.jobs,
-                        "Local: cells at once (default: cores / resources.cpus, at least 1); each cell gets "
-                        "max(1, min(resources.cpus, cores / jobs)) LibTorch threads");
+                        "Local: cells at once, 1-256 (default: cores / resources.cpus, at least 1); each cell gets "
+                        "max(1, min(resources.cpus, cores / jobs)) LibTorch threads")
+      ->check(CLI::Range(1, 256));
   sweep_cmd->add_flag("--dry-run", sweep.dry_run,
                       "Print the cells and do nothing (slurm: write the script without submitting it)");
   sweep_cmd->add_option("--out", sweep.out, "Sweep directory (default runs/sweeps/<name>)");
@@ -393,6 +412,7 @@ int main(int argc, char** argv) {
     if (*sample_cmd) {
       sample.actions_csv = sample_actions;
       sample.out = sample_out;
+      sample.seed = parse_u64("--seed", sample_seed);
       experiments::run_sample(sample_model_dir, sample);
       std::printf("samples written to %s\n", sample_out.c_str());
       return 0;

@@ -50,13 +50,19 @@ set_tests_properties(e2e.sweep_local PROPERTIES LABELS "e2e")
 add_test(NAME e2e.sweep_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/sweep_slurm_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
 set_tests_properties(e2e.sweep_slurm PROPERTIES LABELS "e2e" SKIP_RETURN_CODE 77)
 
-# The claim verdicts of the figure scripts, on hand-made curves (Debian's python3, which has
-# numpy and matplotlib, as `ndrl plot` uses).
 if(EXISTS /usr/bin/python3)
   set(NDRL_TEST_PYTHON /usr/bin/python3)
 else()
   set(NDRL_TEST_PYTHON python3)
 endif()
+
+# The bad-input table (bad_inputs.tsv): every row a command that must fail with a named exit 2.
+add_test(NAME e2e.bad_inputs
+         COMMAND ${NDRL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/bad_inputs_test.py $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
+set_tests_properties(e2e.bad_inputs PROPERTIES LABELS "e2e")
+
+# The claim verdicts of the figure scripts, on hand-made curves (Debian's python3, which has
+# numpy and matplotlib, as `ndrl plot` uses).
 add_test(NAME plot.adaptation_claims
          COMMAND ${NDRL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot/adaptation_claims_test.py ${CMAKE_SOURCE_DIR}/tools/plot)
 set_tests_properties(plot.adaptation_claims PROPERTIES LABELS "plot")

@@ -83,11 +83,15 @@ TEST(Config, WrongTypesAreBadInputNamingTheField) {
   EXPECT_EQ(message_of([&] { ConfigReader::read(Config::from_string("lr: fast").root(), "", o); }),
             "field 'lr' = fast: must be a number");
   EXPECT_EQ(message_of([&] { ConfigReader::read(Config::from_string("planning: {horizon: 2.5}").root(), "", o); }),
-            "field 'planning.horizon' = 2.5: must be an integer");
+            "field 'planning.horizon' = 2.5: must be an integer in [-2147483648, 2147483647]");
   EXPECT_EQ(message_of([&] { ConfigReader::read(Config::from_string("flag: maybe").root(), "", o); }),
             "field 'flag' = maybe: must be true or false");
   EXPECT_EQ(message_of([&] { ConfigReader::read(Config::from_string("seed: -1").root(), "", o); }),
-            "field 'seed' = -1: is out of range for this integer");
+            "field 'seed' = -1: must be an integer in [0, 18446744073709551615]");
+  EXPECT_EQ(message_of([&] { ConfigReader::read(Config::from_string("seed: 18446744073709551616").root(), "", o); }),
+            "field 'seed' = 18446744073709551616: must be an integer in [0, 18446744073709551615]");
+  EXPECT_EQ(message_of([&] { ConfigReader::read(Config::from_string("planning: {horizon: 3000000000}").root(), "", o); }),
+            "field 'planning.horizon' = 3000000000: must be an integer in [-2147483648, 2147483647]");
   EXPECT_EQ(message_of([&] { ConfigReader::read(Config::from_string("lr: .nan").root(), "", o); }),
             "field 'lr' = .nan: must be a finite number");
 }
@@ -116,6 +120,52 @@ TEST(Config, WrittenConfigReadsBackToTheSameValues) {
   EXPECT_EQ(back.planning.mode, "corrected");
   EXPECT_EQ(back.lengths, o.lengths);
   EXPECT_EQ(yaml_text(ConfigWriter::to_yaml(back)), text);
+}
+
+TEST(Config, TheWholeUnsignedRangeReads) {
+  Outer o;
+  ConfigReader::read(Config::from_string("seed: 18446744073709551615").root(), "", o);
+  EXPECT_EQ(o.seed, 18446744073709551615ULL);
+  EXPECT_EQ(parse_u64("--seed", "10000000000000000000"), 10000000000000000000ULL);
+  for (const char* bad : {"", "-0", "+1", "1.0", "0x10", " 1", "1 "})
+    EXPECT_NE(message_of([&] { parse_u64("--seed", bad); }).find("must be an integer in [0, 18446744073709551615]"),
+              std::string::npos)
+        << "'" << bad << "'";
+}
+
+TEST(Config, QuotedNumbersAndBooleansAreRefused) {
+  Outer o;
+  EXPECT_EQ(message_of([&] { ConfigReader::read(Config::from_string("lr: \"0.9\"").root(), "", o); }),
+            "field 'lr' = \"0.9\": must be a number, not a quoted string");
+  EXPECT_EQ(message_of([&] { ConfigReader::read(Config::from_string("flag: 'true'").root(), "", o); }),
+            "field 'flag' = \"true\": must be true or false, not a quoted string");
+  EXPECT_NE(message_of([&] { ConfigReader::read(Config::from_string("seed: \"3\"").root(), "", o); }).find("not a quoted string"),
+            std::string::npos);
+  // A quoted string where a string belongs is fine.
+  ConfigReader::read(Config::from_string("planning: {mode: \"corrected\"}").root(), "", o);
+  EXPECT_EQ(o.planning.mode, "corrected");
+}
+
+TEST(Config, RepeatedKeysAreRefusedAtEveryDepth) {
+  EXPECT_EQ(message_of([] { Config::from_string("seed: 5\nseed: 0\n", "a.yaml"); }),
+            "'a.yaml' sets 'seed' twice (line 2); keep one");
+  EXPECT_EQ(message_of([] { Config::from_string("planning:\n  horizon: 1\n  horizon: 2\n", "b.yaml"); }),
+            "'b.yaml' sets 'planning.horizon' twice (line 3); keep one");
+  EXPECT_NE(message_of([] { Config::from_string("cells: [{seed: 1, seed: 2}]", "c.yaml"); }).find("'cells[0].seed' twice"),
+            std::string::npos);
+}
+
+TEST(Config, AnEmptyOverrideIsAnErrorAndTheLaterOfTwoWins) {
+  Config c;
+  c.apply_override("planning.horizon=2");
+  EXPECT_EQ(message_of([&] { c.apply_override("planning.horizon="); }),
+            "override 'planning.horizon=' has no value; give one (e.g. planning.horizon=3), or leave the key out for its "
+            "default");
+  EXPECT_NE(message_of([&] { c.apply_override("planning.horizon=null"); }).find("has a null value"), std::string::npos);
+  c.apply_override("planning.horizon=4");
+  Outer o;
+  ConfigReader::read(c.root(), "", o);
+  EXPECT_EQ(o.planning.horizon, 4);
 }
 
 TEST(Config, RequireOneOfSuggests) {

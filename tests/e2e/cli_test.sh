@@ -23,10 +23,10 @@ expect_bad_input() {  # expect_bad_input "needle" args...
 }
 
 expect_bad_input "did you mean 'hopper-gauss-wind'" rollout --env hopper-gauss-wnd
-expect_bad_input "did you mean 'env.force_mag'" rollout --env det-cartpole force_mgn=3
-expect_bad_input "field 'env.pole_length' = -1" rollout --env det-cartpole-varlen pole_length=-1
-expect_bad_input "field 'env.fluid_density'" rollout --env hopper-gauss-wind fluid_density=-2
-expect_bad_input "field 'episodes' = 0: must be >= 1" rollout --env det-cartpole --episodes 0
+expect_bad_input "did you mean 'env_options.force_mag'" rollout --env det-cartpole force_mgn=3
+expect_bad_input "field 'env_options.pole_length' = -1" rollout --env det-cartpole-varlen pole_length=-1
+expect_bad_input "field 'env_options.fluid_density'" rollout --env hopper-gauss-wind fluid_density=-2
+expect_bad_input "field 'episodes' = 0: must be in [1, 10000000]" rollout --env det-cartpole --episodes 0
 expect_bad_input "field 'threads' = 0" --threads 0 envs
 expect_bad_input "cannot be read" rollout --env det-cartpole --actions "$tmp/none.csv"
 printf 't,action_0,action_1\n0,0.1,0.2\n' >"$tmp/wrong.csv"

@@ -511,13 +511,13 @@ TEST(MujocoSimulator, AnUnstableStateIsResetByMujocoAndItsWarningLeavesNoFileBeh
 
 TEST(MujocoOptions, BadValuesAreBadInputNamingTheField) {
   const std::pair<const char*, const char*> bad[] = {
-      {"noise_std: -1", "env.noise_std"},
-      {"fluid_density: -0.5", "env.fluid_density"},
-      {"reset_noise_scale: -0.1", "env.reset_noise_scale"},
-      {"frame_skip: 0", "env.frame_skip"},
-      {"max_episode_steps: 0", "env.max_episode_steps"},
-      {"noise_sd: 3", "env.noise_std"},  // unknown key: the nearest is suggested
-      {"frame_skip: two", "env.frame_skip"},
+      {"noise_std: -1", "env_options.noise_std"},
+      {"fluid_density: -0.5", "env_options.fluid_density"},
+      {"reset_noise_scale: -0.1", "env_options.reset_noise_scale"},
+      {"frame_skip: 0", "env_options.frame_skip"},
+      {"max_episode_steps: 0", "env_options.max_episode_steps"},
+      {"noise_sd: 3", "env_options.noise_std"},  // unknown key: the nearest is suggested
+      {"frame_skip: two", "env_options.frame_skip"},
   };
   for (const auto& [options, field] : bad) {
     SCOPED_TRACE(options);

@@ -35,7 +35,7 @@ TEST(Registry, UnknownOptionKeyIsBadInputWithTheFullPath) {
     make_env("det-cartpole", YAML::Load("pole_lenght: 2"), 0);
     FAIL();
   } catch (const BadInput& e) {
-    EXPECT_NE(std::string(e.what()).find("did you mean 'env.pole_length'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("did you mean 'env_options.pole_length'"), std::string::npos) << e.what();
   }
 }
 

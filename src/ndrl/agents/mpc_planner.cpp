@@ -11,8 +11,12 @@
 namespace ndrl::agents {
 
 void MpcConfig::validate(const std::string& prefix) const {
-  require(population >= 1, join_field(prefix, "population"), population, "must be >= 1");
-  require(horizon >= 1, join_field(prefix, "horizon"), horizon, "must be >= 1");
+  // Far above the paper's K = 1700, H = 10; each candidate step keeps about 1,000 floats of
+  // activations alive (a 256-wide net's layers), which bounds what fits in memory.
+  require(population >= 1 && population <= 1'000'000, join_field(prefix, "population"), population, "must be in [1, 1000000]");
+  require(horizon >= 1 && horizon <= 1000, join_field(prefix, "horizon"), horizon, "must be in [1, 1000]");
+  require_fits_in_memory(join_field(prefix, "population"), std::to_string(population),
+                         4096.0 * population * (horizon + 1));
   require(gamma >= 0.0 && gamma <= 1.0, join_field(prefix, "gamma"), gamma, "must be in [0, 1]");
   require_one_of(join_field(prefix, "reward"), reward, {"faithful", "corrected"});
   require_one_of(join_field(prefix, "terminal_action"), terminal_action, {"code", "sample", "mean"});

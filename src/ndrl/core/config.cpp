@@ -1,13 +1,70 @@
 #include "ndrl/core/config.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <fstream>
 #include <set>
+#include <system_error>
+
+#include "ndrl/core/files.hpp"
 
 namespace ndrl {
 
+namespace {
+
+// yaml-cpp keeps both entries of a repeated key and node[key] finds the first: refuse it.
+void check_unique_keys(const YAML::Node& node, const std::string& source, const std::string& path) {
+  if (node.IsMap()) {
+    std::set<std::string> keys;
+    for (const auto& item : node) {
+      const std::string key = item.first.IsScalar() ? item.first.Scalar() : detail::scalar_text(item.first);
+      const std::string field = path.empty() ? key : path + "." + key;
+      if (!keys.insert(key).second)
+        throw BadInput("'" + source + "' sets '" + field + "' twice (line " + std::to_string(item.first.Mark().line + 1) +
+                       "); keep one");
+      check_unique_keys(item.second, source, field);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      check_unique_keys(node[i], source, path + "[" + std::to_string(i) + "]");
+  }
+}
+
+}  // namespace
+
+YAML::Node load_yaml_text(const std::string& text, const std::string& source) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    // e.what() holds "yaml-cpp: error at line L, column C: <what>"; keep the position and the reason.
+    throw BadInput("'" + source + "' is not valid YAML (" + std::string(e.msg) + " at line " +
+                   std::to_string(e.mark.line + 1) + ", column " + std::to_string(e.mark.column + 1) + ")");
+  }
+  check_unique_keys(node, source, "");
+  return node;
+}
+
+YAML::Node load_yaml_file(const std::filesystem::path& path) {
+  if (std::filesystem::is_directory(path)) throw BadInput("'" + path.string() + "' is a directory, not a YAML file");
+  return load_yaml_text(read_file(path), path.string());
+}
+
+std::uint64_t parse_u64(const std::string& field, const std::string& text) {
+  std::uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto result = std::from_chars(text.data(), end, value);
+  if (text.empty() || result.ec != std::errc() || result.ptr != end)
+    throw_bad_value(field, text, "must be an integer in [0, 18446744073709551615]");
+  return value;
+}
+
 Config Config::from_file(const std::string& path) {
+  if (std::filesystem::is_directory(path))
+    throw BadInput("config '" + path + "' is a directory; give an experiment config file (e.g. configs/cartpole/transition.yaml)");
   std::ifstream in(path);
   if (!in) throw BadInput("config file '" + path + "' cannot be read");
   std::ostringstream text;
@@ -18,14 +75,10 @@ Config Config::from_file(const std::string& path) {
 Config Config::from_string(const std::string& yaml, const std::string& source) {
   Config config;
   config.source_ = source;
-  try {
-    YAML::Node node = YAML::Load(yaml);
-    if (node.IsNull()) return config;
-    if (!node.IsMap()) throw BadInput("config '" + source + "' must be a map of settings at the top level");
-    config.root_ = node;
-  } catch (const YAML::Exception& e) {
-    throw BadInput("config '" + source + "' is not valid YAML: " + e.what());
-  }
+  YAML::Node node = load_yaml_text(yaml, source);
+  if (node.IsNull()) return config;
+  if (!node.IsMap()) throw BadInput("config '" + source + "' must be a map of settings at the top level");
+  config.root_ = node;
   return config;
 }
 
@@ -35,12 +88,11 @@ void Config::apply_override(const std::string& assignment) {
     throw BadInput("override '" + assignment + "' must have the form key=value (e.g. seed=3)");
   const std::string key = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
-  YAML::Node value;
-  try {
-    value = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw BadInput("override '" + assignment + "': value is not valid YAML: " + e.what());
-  }
+  const auto blank = text.find_first_not_of(" \t") == std::string::npos;
+  if (blank) throw BadInput("override '" + assignment + "' has no value; give one (e.g. " + key + "=3), or leave the key out for its default");
+  const YAML::Node value = load_yaml_text(text, assignment);
+  if (value.IsNull())
+    throw BadInput("override '" + assignment + "' has a null value; give one, or leave the key out for its default");
   std::vector<std::string> parts;
   std::size_t start = 0;
   while (true) {
@@ -82,6 +134,11 @@ std::string scalar_text(const YAML::Node& node) {
 
 ConfigReader::ConfigReader(YAML::Node node, std::string prefix)
     : node_(std::move(node)), prefix_(std::move(prefix)) {}
+
+void ConfigReader::require_plain(const YAML::Node& node, const std::string& field, const char* allowed) {
+  // yaml-cpp tags a quoted scalar "!" and a plain one "?".
+  if (node.Tag() == "!") throw_bad_value(field, "\"" + node.Scalar() + "\"", (std::string(allowed) + ", not a quoted string").c_str());
+}
 
 std::string ConfigReader::node_kind(const YAML::Node& node) {
   if (node.IsMap()) return "map";
@@ -137,6 +194,15 @@ std::string yaml_text(const YAML::Node& node) {
   YAML::Emitter out;
   out << node;
   return std::string(out.c_str()) + "\n";
+}
+
+void require_fits_in_memory(const std::string& field, const std::string& value, double bytes) {
+  const double physical = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
+  if (physical > 0 && bytes <= 0.75 * physical) return;
+  const double gib = 1024.0 * 1024.0 * 1024.0;
+  char text[128];
+  std::snprintf(text, sizeof text, "needs about %.1f GiB of memory; this machine has %.1f GiB", bytes / gib, physical / gib);
+  throw_bad_value(field, value, text);
 }
 
 void require_one_of(const std::string& field, const std::string& value,

@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -27,6 +28,16 @@
 
 namespace ndrl {
 
+// A YAML file as a node. BadInput naming the file when it cannot be read, is not valid YAML or
+// repeats a key in one map (yaml-cpp would keep the first silently); an empty file is a Null node.
+YAML::Node load_yaml_file(const std::filesystem::path& path);
+// The same for a text; `source` names it in messages.
+YAML::Node load_yaml_text(const std::string& text, const std::string& source);
+
+// An unsigned 64-bit integer (a seed) from its decimal text; BadInput "field 'f' = v: must be an
+// integer in [0, 18446744073709551615]" for anything else (a sign, a fraction, too many digits).
+std::uint64_t parse_u64(const std::string& field, const std::string& text);
+
 // A YAML document with command-line overrides applied.
 class Config {
  public:
@@ -35,7 +46,9 @@ class Config {
   static Config from_string(const std::string& yaml, const std::string& source = "<string>");
 
   // `a.b.c=value`: the value is parsed as YAML (so `[1, 2]`, `true`, `3e-4` keep their types);
-  // intermediate maps are created. Malformed overrides are bad input.
+  // intermediate maps are created. Malformed overrides are bad input, and so is an empty value
+  // (`epochs=`), which would otherwise reset the key to its default. A key given twice takes the
+  // later value, as on most command lines.
   void apply_override(const std::string& assignment);
   void apply_overrides(const std::vector<std::string>& assignments);
 
@@ -80,6 +93,14 @@ class ConfigReader {
   // Throws BadInput naming the first key that no field claimed.
   void finish() const;
 
+  // One value read as a config field is (e.g. a manifest's counter), with the same messages.
+  template <class T>
+  static T read_scalar(const YAML::Node& node, const std::string& field) {
+    T value{};
+    read_value(node, field, value);
+    return value;
+  }
+
   template <class T>
   static void read(const YAML::Node& node, const std::string& prefix, T& object) {
     ConfigReader reader(node, prefix);
@@ -101,11 +122,18 @@ class ConfigReader {
       out = YAML::Clone(node);
     } else if constexpr (std::is_same_v<T, bool>) {
       out = convert<bool>(node, field, "must be true or false");
+    } else if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>) {
+      if (!node.IsScalar()) throw_bad_value(field, "<" + node_kind(node) + ">", integer_range<T>().c_str());
+      require_plain(node, field, integer_range<T>().c_str());
+      const std::uint64_t value = parse_u64(field, node.Scalar());
+      if (value > static_cast<std::uint64_t>(std::numeric_limits<T>::max()))
+        throw_bad_value(field, node.Scalar(), integer_range<T>().c_str());
+      out = static_cast<T>(value);
     } else if constexpr (std::is_integral_v<T>) {
-      const auto value = convert<long long>(node, field, "must be an integer");
+      const auto value = convert<long long>(node, field, integer_range<T>().c_str());
       if (value < static_cast<long long>(std::numeric_limits<T>::min()) ||
-          static_cast<unsigned long long>(value) > static_cast<unsigned long long>(std::numeric_limits<T>::max()))
-        throw_bad_value(field, detail::scalar_text(node), "is out of range for this integer");
+          value > static_cast<long long>(std::numeric_limits<T>::max()))
+        throw_bad_value(field, detail::scalar_text(node), integer_range<T>().c_str());
       out = static_cast<T>(value);
     } else if constexpr (std::is_floating_point_v<T>) {
       out = static_cast<T>(convert<double>(node, field, "must be a number"));
@@ -124,9 +152,18 @@ class ConfigReader {
     }
   }
 
+  template <class T>
+  static std::string integer_range() {
+    return "must be an integer in [" + std::to_string(std::numeric_limits<T>::min()) + ", " +
+           std::to_string(std::numeric_limits<T>::max()) + "]";
+  }
+  // A number or a boolean written in quotes ("0.9") is a string to YAML: refused, not decoded.
+  static void require_plain(const YAML::Node& node, const std::string& field, const char* allowed);
+
   template <class U>
   static U convert(const YAML::Node& node, const std::string& field, const char* allowed) {
     if (!node.IsScalar()) throw_bad_value(field, "<" + node_kind(node) + ">", allowed);
+    require_plain(node, field, allowed);
     U value{};
     if (!YAML::convert<U>::decode(node, value)) throw_bad_value(field, node.Scalar(), allowed);
     if constexpr (std::is_floating_point_v<U>) {
@@ -209,6 +246,9 @@ void require(bool ok, const std::string& field, const T& value, const char* allo
 }
 void require_one_of(const std::string& field, const std::string& value,
                     const std::vector<std::string>& allowed);
+// Refuses a setting whose estimated memory, `bytes`, exceeds 3/4 of this machine's physical
+// memory: "field 'f' = v: needs about 120.0 GiB of memory, this machine has 23.4 GiB".
+void require_fits_in_memory(const std::string& field, const std::string& value, double bytes);
 inline std::string join_field(const std::string& prefix, const char* key) {
   return prefix.empty() ? std::string(key) : prefix + "." + key;
 }

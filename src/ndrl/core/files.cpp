@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <climits>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -41,6 +42,46 @@ void write_file_atomic(const fs::path& path, std::string_view content) {
     ::unlink(tmp.c_str());
     throw Error(ExitCode::failure, "cannot rename '" + tmp.string() + "' to '" + path.string() + "': " + reason);
   }
+}
+
+namespace {
+
+// Makes `dir` and proves it takes a new file; the reason it does not, or "".
+std::string probe_directory(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return ec.message();
+  if (!fs::is_directory(dir, ec)) return "not a directory";
+  const fs::path probe = dir / (".ndrl-probe-" + std::to_string(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) return std::strerror(errno);
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return "";
+}
+
+}  // namespace
+
+void require_writable_file(const std::string& flag, const fs::path& path) {
+  const std::string allowed = "must be a file path that can be written";
+  if (path.empty()) throw_bad_value(flag, "''", allowed);
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw_bad_value(flag, path.string(), allowed + " (it is a directory)");
+  if (path.string().size() + 16 >= PATH_MAX) throw_bad_value(flag, path.string(), allowed + " (path too long)");
+  const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  const std::string reason = probe_directory(parent);
+  if (!reason.empty()) throw_bad_value(flag, path.string(), allowed + " (" + parent.string() + ": " + reason + ")");
+}
+
+void require_writable_dir(const std::string& flag, const fs::path& dir) {
+  const std::string allowed = "must be a directory that can be created and written";
+  if (dir.empty()) throw_bad_value(flag, "''", allowed);
+  if (dir.string().size() + kMaxRelativeName >= PATH_MAX)
+    throw_bad_value(flag, dir.string().substr(0, 60) + "...",
+                    allowed + " (a path of at most " + std::to_string(PATH_MAX - kMaxRelativeName - 1) +
+                        " bytes; this one has " + std::to_string(dir.string().size()) + ")");
+  const std::string reason = probe_directory(dir);
+  if (!reason.empty()) throw_bad_value(flag, dir.string(), allowed + " (" + reason + ")");
 }
 
 std::string read_file(const fs::path& path) {

@@ -11,6 +11,16 @@ namespace ndrl {
 // Writes to "<path>.tmp-<pid>", flushes it to disk, then renames it over `path`.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
+// Output paths checked before any work, so a long run never fails at its first write. Each throws
+// BadInput "field '<flag>' = <path>: <what is allowed> (<reason>)".
+// A file to be written: a non-empty path, not a directory, whose folder exists or can be made
+// (it is made) and takes a new file.
+void require_writable_file(const std::string& flag, const std::filesystem::path& path);
+// A directory to hold a run: it exists or can be made (it is made), takes new files, and its path
+// leaves room (kMaxRelativeName bytes) for the longest name the run writes below it.
+void require_writable_dir(const std::string& flag, const std::filesystem::path& dir);
+inline constexpr std::size_t kMaxRelativeName = 256;
+
 // The whole file; BadInput naming the path if it cannot be read.
 std::string read_file(const std::filesystem::path& path);
 

@@ -28,6 +28,10 @@ RunDir RunDir::open(const fs::path& path, const std::string& resolved_config_yam
   RunDir dir;
   dir.path_ = path;
   const fs::path config = path / "config.yaml";
+  std::error_code ec;
+  if (fs::exists(path, ec) && !fs::is_directory(path, ec))
+    throw BadInput("run directory '" + path.string() + "' exists and is not a directory");
+  require_writable_dir("--out", path);
   if (fs::exists(config)) {
     const std::string existing = read_file(config);
     if (!same_run(existing, resolved_config_yaml, reresolve))
@@ -35,10 +39,7 @@ RunDir RunDir::open(const fs::path& path, const std::string& resolved_config_yam
                      first_line_difference(existing, resolved_config_yaml) +
                      "); use another --out or remove it");
     dir.resumed_ = true;
-  } else if (fs::exists(path) && !fs::is_directory(path)) {
-    throw BadInput("run directory '" + path.string() + "' exists and is not a directory");
   } else {
-    fs::create_directories(path);
     write_file_atomic(config, resolved_config_yaml);
   }
   fs::create_directories(dir.checkpoints());

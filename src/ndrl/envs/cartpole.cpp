@@ -42,8 +42,8 @@ std::unique_ptr<CartPole> make_cartpole(const std::string& name, const YAML::Nod
   for (const auto& variant : cartpole_variants()) {
     if (name != variant.name) continue;
     CartPoleParams params = variant.params;
-    ConfigReader::read(options, "env", params);
-    params.validate("env");
+    ConfigReader::read(options, "env_options", params);
+    params.validate("env_options");
     return std::make_unique<CartPole>(name, params, seed);
   }
   return nullptr;
@@ -51,7 +51,7 @@ std::unique_ptr<CartPole> make_cartpole(const std::string& name, const YAML::Nod
 
 CartPole::CartPole(std::string name, CartPoleParams params, std::uint64_t seed)
     : params_(params), reset_rng_(0), noise_rng_(0) {
-  params_.validate("env");
+  params_.validate("env_options");
   spec_.name = std::move(name);
   spec_.family = "cartpole";
   spec_.obs_dim = 4;

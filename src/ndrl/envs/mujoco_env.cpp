@@ -183,8 +183,8 @@ std::unique_ptr<MujocoEnv> make_mujoco_env(const std::string& name, const YAML::
   for (const auto& variant : mujoco_variants()) {
     if (name != variant.name) continue;
     MujocoParams params = default_mujoco_params(variant.task);
-    ConfigReader::read(options, "env", params);
-    params.validate("env");
+    ConfigReader::read(options, "env_options", params);
+    params.validate("env_options");
     return std::make_unique<MujocoEnv>(name, variant.task, variant.mask, params, seed);
   }
   return nullptr;
@@ -197,7 +197,7 @@ std::string mjcf_path(MujocoTask task) {
 MujocoEnv::MujocoEnv(std::string name, MujocoTask task, ObsMask mask, MujocoParams params,
                      std::uint64_t seed)
     : task_(task), mask_(mask), params_(params), reset_rng_(0), noise_rng_(0) {
-  params_.validate("env");
+  params_.validate("env_options");
   const TaskFacts& f = facts(task);
   const mjModel& base = base_model(task);
 

@@ -1,5 +1,7 @@
 #include "ndrl/envs/rollout.hpp"
 
+#include <cmath>
+
 #include "ndrl/core/csv.hpp"
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/rng.hpp"
@@ -73,6 +75,10 @@ std::vector<Action> read_action_csv(const std::filesystem::path& path, int act_d
     if (row[0] != static_cast<double>(r))
       throw BadInput(path.string() + ": row " + std::to_string(r + 1) + " has t = " + format_double(row[0]) +
                      ", expected " + std::to_string(r));
+    for (std::size_t j = 1; j < row.size(); ++j)
+      if (!std::isfinite(row[j]))
+        throw BadInput(path.string() + ": row " + std::to_string(r + 1) + " column 'action_" + std::to_string(j - 1) +
+                       "' = " + format_double(row[j]) + ": actions must be finite numbers");
     actions.emplace_back(row.begin() + 1, row.end());
   }
   return actions;

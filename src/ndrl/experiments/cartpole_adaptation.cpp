@@ -382,13 +382,7 @@ std::string source_run_model(const std::string& sources_from) {
   if (sources_from.empty()) return "ode";
   const auto file = std::filesystem::path(sources_from) / "config.yaml";
   if (!std::filesystem::is_regular_file(file)) return "ode";
-  YAML::Node config;
-  try {
-    config = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw BadInput("sources_from: '" + file.string() + "' is not valid YAML (" + e.what() +
-                   "); name a run directory that cartpole-adaptation wrote");
-  }
+  const YAML::Node config = load_yaml_file(file);
   const std::string model = config.IsMap() && config["model"] && config["model"].IsScalar()
                                 ? config["model"].Scalar()
                                 : "ode";

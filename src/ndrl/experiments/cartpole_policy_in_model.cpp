@@ -17,6 +17,7 @@
 namespace ndrl::experiments {
 
 void CartpolePolicyInModelConfig::validate() const {
+  require_cartpole_env(fit, "cartpole-policy-in-model, Fig. 3c");
   fit.validate();
   require(fit.model == "sde", "model", fit.model, "must be sde (the N-ODE is trained first, then the N-SDE on it)");
   require(!policies.empty(), "policies", "[]", "must name at least one of oracle, ode, sde, ens");

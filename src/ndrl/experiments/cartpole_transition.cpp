@@ -17,6 +17,7 @@
 namespace ndrl::experiments {
 
 void CartpoleTransitionConfig::validate() const {
+  require_cartpole_env(fit, "cartpole-transition, Fig. 3a-b");
   fit.validate();
   require(fit.model == "sde", "model", fit.model, "must be sde (the experiment trains the N-ODE, then the N-SDE on it)");
   require(eval_windows >= 2, "eval_windows", eval_windows, "must be >= 2");

@@ -2,6 +2,8 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
+
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/csv.hpp"
 #include "ndrl/core/files.hpp"
@@ -290,6 +292,11 @@ void FittedModels::fit_gan(dynamics::TransitionModel& model, const train::Window
                  gan.critic_loss, gan.generator_loss, gan.gradient_penalty, gan.w_distance);
 }
 
+void require_cartpole_env(const FitModelConfig& fit, const std::string& experiment) {
+  require(envs::make_env(fit.env, fit.env_options, 0)->spec().family == "cartpole", "env", fit.env,
+          ("must be a CartPole env (" + experiment + "; see `ndrl envs`)").c_str());
+}
+
 void fit_or_load(FittedModels& models, envs::Env& env, const std::filesystem::path& checkpoint, MetricsLog& metrics,
                  const std::filesystem::path& metrics_file, bool must_exist) {
   if (std::filesystem::exists(checkpoint)) {
@@ -325,17 +332,20 @@ void run_fit_model(const FitModelConfig& c, const std::filesystem::path& out) {
 void run_sample(const std::filesystem::path& run_dir, const SampleOptions& options) {
   if (options.episodes < 1) throw_bad_value("episodes", std::to_string(options.episodes), "must be >= 1");
   if (options.horizon < 2) throw_bad_value("horizon", std::to_string(options.horizon), "must be >= 2 states");
+  require_writable_file("--out", options.out);
   if (!std::filesystem::exists(model_checkpoint(run_dir)))
     throw BadInput("'" + run_dir.string() + "' holds no trained model (" + model_checkpoint(run_dir).string() +
                    " is missing); run ndrl fit-model first");
-  const FitModelConfig c = resolve_fit_model_config(YAML::Load(read_file(run_dir / "config.yaml")));
+  const FitModelConfig c = resolve_fit_model_config(load_yaml_file(run_dir / "config.yaml"));
   auto env = envs::make_env(c.env, c.env_options, options.seed);
   const auto& spec = env->spec();
-  FittedModels m(c, spec);
-  m.checkpoint().load(model_checkpoint(run_dir));
-
   std::vector<envs::Action> replay;
   if (!options.actions_csv.empty()) replay = envs::read_action_csv(options.actions_csv, spec.act_dim);
+  // Two sources' rows of text (about 12 bytes a number) and the tensors of both.
+  require_fits_in_memory("episodes x horizon", std::to_string(options.episodes) + " x " + std::to_string(options.horizon),
+                         static_cast<double>(options.episodes) * options.horizon * (spec.obs_dim + spec.act_dim + 3) * 2.0 * (12 + 8));
+  FittedModels m(c, spec);
+  m.checkpoint().load(model_checkpoint(run_dir));
   const int horizon = replay.empty() ? options.horizon : std::min<int>(options.horizon, static_cast<int>(replay.size()) + 1);
   const int E = options.episodes, S = spec.obs_dim, A = spec.act_dim;
   Rng policy = Rng::derive(options.seed, "sample.policy");
@@ -355,7 +365,9 @@ void run_sample(const std::filesystem::path& run_dir, const SampleOptions& optio
     envs::Obs obs = e == 0 ? env->reset(options.seed) : env->reset();
     std::copy(obs.begin(), obs.end(), obs0[e].data_ptr<float>());
     for (int t = 0; t + 1 < horizon; ++t) {
-      const envs::Action a = replay.empty() ? envs::uniform_action(spec, policy) : replay[static_cast<std::size_t>(t)];
+      envs::Action a = replay.empty() ? envs::uniform_action(spec, policy) : replay[static_cast<std::size_t>(t)];
+      // The env applies an action clipped to its bounds; the model must see the same action.
+      for (std::size_t j = 0; j < a.size(); ++j) a[j] = std::clamp(a[j], spec.act_low[j], spec.act_high[j]);
       std::copy(a.begin(), a.end(), actions[e][t].data_ptr<float>());
     }
     // The real path under the same actions, until it terminates.

@@ -111,6 +111,10 @@ struct FitModelConfig {
 // The paper's defaults for an env: the CartPole sizes and schedules, or the MuJoCo ones.
 FitModelConfig fit_model_defaults(const std::string& env, const YAML::Node& env_options);
 
+// BadInput "field 'env' = hopper-gauss-wind: must be a CartPole env (<experiment>; ...)" for the
+// CartPole experiments, checked before any field whose defaults depend on the env.
+void require_cartpole_env(const FitModelConfig& fit, const std::string& experiment);
+
 // The defaults of the paper's protocol for `env` (CartPole sizes and schedules, or MuJoCo's),
 // then `overrides` (a YAML map of FitModelConfig keys) on top.
 FitModelConfig resolve_fit_model_config(const YAML::Node& overrides);

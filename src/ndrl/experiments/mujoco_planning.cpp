@@ -412,8 +412,19 @@ class PlanningRun {
   bool load() {
     const auto manifest = dir_.checkpoints() / "manifest.yaml";
     if (!std::filesystem::exists(manifest)) return false;
-    const YAML::Node m = YAML::Load(read_file(manifest));
-    const int e = m["epochs_done"].as<int>();
+    const YAML::Node m = load_yaml_file(manifest);
+    if (!m.IsMap() || !m["epochs_done"] || !m["epochs_done"].IsScalar())
+      throw BadInput("'" + manifest.string() + "' is empty or damaged (no epochs_done); remove " +
+                     dir_.checkpoints().string() + " to start the run over");
+    int e = 0;
+    bool has_pool = false;
+    try {
+      e = ConfigReader::read_scalar<int>(m["epochs_done"], "epochs_done");
+      has_pool = m["model_pool"] && ConfigReader::read_scalar<bool>(m["model_pool"], "model_pool");
+    } catch (const BadInput& error) {
+      throw BadInput("'" + manifest.string() + "': " + error.what() + "; remove " + dir_.checkpoints().string() +
+                     " to start the run over");
+    }
     if (models_) models_->checkpoint().load(checkpoint("models", e));
     nn::Checkpoint state;
     agent_.add_to(state, "sac");
@@ -427,7 +438,6 @@ class PlanningRun {
     state.add("stats.m2", stats_m2);
     state.add("counters", counters);
     agents::ReplayBuffer::State pool;
-    const bool has_pool = m["model_pool"] && m["model_pool"].as<bool>();
     if (has_pool) pool.add_to(state, "model_pool");
     state.load(checkpoint("state", e));
     replay_.restore(replay);

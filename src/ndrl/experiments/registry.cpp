@@ -100,7 +100,7 @@ std::string resolved_config_text(const YAML::Node& root) {
 
 RunDir::Reresolve config_reresolver(const std::string& experiment) {
   return [experiment](const std::string& existing) {
-    YAML::Node root = YAML::Load(existing);
+    YAML::Node root = load_yaml_text(existing, "config.yaml");
     if (!root["experiment"]) root["experiment"] = experiment;
     return resolved_config_text(root);
   };

@@ -18,6 +18,7 @@
 #include <ctime>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -186,10 +187,18 @@ SweepSpec parse_sweep_text(const std::string& yaml, const std::string& source, c
           "must be a plain name (it names the sweep directory)");
   if (spec.overrides && spec.overrides.IsMap() && spec.overrides[kConfigAxis])
     throw_bad_value("overrides.config", flow_text(spec.overrides[kConfigAxis]), "set the base config with `base:`");
+  if (spec.grid && !spec.grid.IsNull() && (!spec.grid.IsMap() || spec.grid.size() == 0))
+    throw_bad_value("grid", flow_text(spec.grid), "must map at least one key to a list of values (e.g. grid: {seed: [0, 1]})");
   if (spec.grid && spec.grid.IsMap())
-    for (const auto& item : spec.grid)
+    for (const auto& item : spec.grid) {
+      const std::string field = "grid." + item.first.Scalar();
       if (!item.second.IsSequence() || item.second.size() == 0)
-        throw_bad_value("grid." + item.first.Scalar(), flow_text(item.second), "must be a non-empty list of values");
+        throw_bad_value(field, flow_text(item.second), "must be a non-empty list of values");
+      std::set<std::string> values;
+      for (const auto& value : item.second)
+        if (!values.insert(flow_text(value)).second)
+          throw_bad_value(field, flow_text(item.second), ("must list each value once (" + flow_text(value) + " twice)").c_str());
+    }
   map_config_paths(spec, [&](const std::string& path, const std::string& field) {
     return resolve_config_path(path, origin, field, base);
   });
@@ -199,7 +208,7 @@ SweepSpec parse_sweep_text(const std::string& yaml, const std::string& source, c
 }
 
 // A config file as YAML data, without its comments and layout.
-std::string config_content(const fs::path& path) { return yaml_text(YAML::Load(read_file(path))); }
+std::string config_content(const fs::path& path) { return yaml_text(load_yaml_file(path)); }
 
 std::string hostname() {
   char buffer[256] = {};
@@ -456,8 +465,31 @@ std::vector<SweepCell> expand_sweep(const SweepSpec& spec) {
   return cells;
 }
 
+namespace {
+
+// The first entry of `dir` that no sweep writes, or "" (none, or no directory): a sweep begins
+// only in an empty directory or one holding parts of a sweep (another launcher's, a prepared
+// cells/ folder).
+std::string foreign_entry(const fs::path& dir) {
+  static const std::set<std::string> own{"cells", "configs", "slurm", "figures", "sweep.yaml", "sweep.csv",
+                                          "summary.csv", "curves.csv"};
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!own.count(name) && name.find(".tmp-") == std::string::npos) return name;
+  }
+  return "";
+}
+
+}  // namespace
+
 void check_sweep_cells(const std::vector<SweepCell>& cells) {
+  std::map<std::string, int> seen;  // label -> first cell
   for (const auto& cell : cells) {
+    const auto [it, fresh] = seen.emplace(cell.label(), cell.index);
+    if (!fresh)
+      throw BadInput("sweep cells " + std::to_string(it->second) + " and " + std::to_string(cell.index) +
+                     " are the same run (" + cell.label() + "); list each cell once");
     try {
       Config config = Config::from_file(cell.config.string());
       config.apply_overrides(cell.assignments());
@@ -624,8 +656,14 @@ Sweep open_sweep(const SweepSpec& spec, const std::string& out, bool create) {
     }
   } else if (fs::exists(sweep.dir) && !fs::is_directory(sweep.dir)) {
     throw BadInput("sweep directory '" + sweep.dir.string() + "' exists and is not a directory");
+  } else if (fs::exists(sweep.dir / "config.yaml")) {
+    throw BadInput("sweep directory '" + sweep.dir.string() + "' is a run directory (it holds config.yaml); use another --out");
+  } else if (const std::string stranger = foreign_entry(sweep.dir); !stranger.empty()) {
+    throw BadInput("sweep directory '" + sweep.dir.string() + "' holds no sweep (no sweep.yaml) but holds '" + stranger +
+                   "'; use another --out");
   }
   if (create) {
+    require_writable_dir("--out", sweep.dir);
     fs::create_directories(sweep.dir / "cells");
     if (write_copies) {
       // The copies first: sweep.yaml, which makes the directory a sweep, comes last.

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "ndrl/core/config.hpp"
 #include "ndrl/core/csv.hpp"
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/files.hpp"
@@ -100,7 +101,7 @@ std::size_t index_of(std::vector<std::string>& names, const std::string& name) {
 CellMetrics extract_cell_metrics(const fs::path& run_dir) {
   const fs::path config = run_dir / "config.yaml";
   if (!fs::exists(config)) throw BadInput("'" + run_dir.string() + "' is not a run directory (no config.yaml)");
-  const YAML::Node root = YAML::Load(read_file(config));
+  const YAML::Node root = load_yaml_file(config);
   const std::string experiment = root["experiment"] ? root["experiment"].Scalar() : "fit-model";
   CellMetrics out;
   for (const auto& e : kExtractors)
