@@ -9,6 +9,7 @@ add_library(ndrl_core STATIC
   ndrl/core/files.cpp
   ndrl/core/log.cpp
   ndrl/core/metrics.cpp
+  ndrl/core/process.cpp
   ndrl/core/rng.cpp
   ndrl/core/stats.cpp
   ndrl/core/run_dir.cpp)

@@ -7,6 +7,7 @@ add_executable(ndrl_unit_tests
   core/config_test.cpp
   core/error_test.cpp
   core/files_test.cpp
+  core/process_test.cpp
   core/rng_test.cpp
   core/stats_test.cpp
   envs/cartpole_test.cpp
