@@ -25,6 +25,7 @@
 #include "ndrl/core/csv.hpp"
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/files.hpp"
+#include "ndrl/core/process.hpp"
 #include "ndrl/experiments/registry.hpp"
 
 namespace ndrl::experiments {
@@ -238,20 +239,7 @@ std::string format_duration(double seconds) {
   return buffer;
 }
 
-// Standard output of a shell command (stderr joined), and its exit status.
-std::pair<std::string, int> capture(const std::string& command) {
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return {"", -1};
-  std::string out;
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  return {out, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
-}
-
-bool on_path(const std::string& program) {
-  return capture("command -v " + shell_quote(program) + " >/dev/null").second == 0;
-}
+bool on_path(const std::string& program) { return !find_program(program).empty(); }
 
 // A cell whose status says running under a process of this machine that is still alive.
 bool running_here(const CellStatus& status) {
@@ -917,8 +905,8 @@ std::string recorded_job_id(const Sweep& sweep) {
 
 bool slurm_job_queued(const std::string& job_id) {
   if (job_id.empty() || !on_path("squeue")) return false;
-  const auto [out, rc] = capture("squeue -h -j " + shell_quote(job_id) + " -o %i");
-  return rc == 0 && !trim(out).empty();
+  const ProcessResult queued = run_process({"squeue", "-h", "-j", job_id, "-o", "%i"}, true);
+  return queued.exit_code == 0 && !trim(queued.output).empty();
 }
 
 }  // namespace
@@ -954,10 +942,12 @@ int submit_sweep_slurm(const Sweep& sweep, const SlurmOptions& options) {
     return 0;
   }
   if (!on_path("sbatch")) throw Error(ExitCode::failure, "sbatch is not on PATH: is this a Slurm login node?");
-  const auto [out, rc] = capture("sbatch --parsable " + shell_quote(script.string()));
+  const ProcessResult submitted = run_process({"sbatch", "--parsable", script.string()}, true);
+  const std::string& out = submitted.output;
   const std::string job_id = trim(out.substr(0, out.find(';')));
-  if (rc != 0 || job_id.empty() || job_id.find_first_not_of("0123456789") != std::string::npos)
-    throw Error(ExitCode::failure, "sbatch failed (status " + std::to_string(rc) + "): " + trim(out));
+  if (submitted.exit_code != 0 || job_id.empty() || job_id.find_first_not_of("0123456789") != std::string::npos)
+    throw Error(ExitCode::failure,
+                "sbatch failed (status " + std::to_string(submitted.exit_code) + "): " + trim(out));
   write_file_atomic(slurm_dir / "job_id", job_id + "\n");
   const fs::path history = slurm_dir / "submissions.csv";
   std::string log = fs::exists(history) ? read_file(history) : "job_id,submitted_unix,cells\n";
@@ -1012,13 +1002,14 @@ int print_sweep_status(const Sweep& sweep) {
       if (t < static_cast<int>(task_cell.size())) slurm_state.emplace(task_cell[static_cast<std::size_t>(t)], state);
     };
     if (on_path("squeue")) {
-      const auto [out, rc] = capture("squeue -h -r -j " + shell_quote(job_id) + " -o '%i %T'");
-      std::istringstream lines(rc == 0 ? out : "");
+      const ProcessResult queue = run_process({"squeue", "-h", "-r", "-j", job_id, "-o", "%i %T"}, true);
+      std::istringstream lines(queue.exit_code == 0 ? queue.output : "");
       for (std::string id, state; lines >> id >> state;) record(id, state);
     }
     if (on_path("sacct")) {
-      const auto [out, rc] = capture("sacct -n -P -X -j " + shell_quote(job_id) + " -o JobID,State");
-      std::istringstream lines(rc == 0 ? out : "");
+      const ProcessResult accounting =
+          run_process({"sacct", "-n", "-P", "-X", "-j", job_id, "-o", "JobID,State"}, true);
+      std::istringstream lines(accounting.exit_code == 0 ? accounting.output : "");
       for (std::string line; std::getline(lines, line);) {
         const auto bar = line.find('|');
         if (bar != std::string::npos) record(line.substr(0, bar), trim(line.substr(bar + 1)));
