@@ -14,6 +14,7 @@
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/files.hpp"
 #include "ndrl/core/log.hpp"
+#include "ndrl/core/process.hpp"
 #include "ndrl/core/torch_runtime.hpp"
 #include "ndrl/envs/registry.hpp"
 #include "ndrl/envs/rollout.hpp"
@@ -169,17 +170,20 @@ int cmd_run(const std::string& config_path, const std::string& out, const std::v
 
 // Figures are drawn by the matplotlib scripts shipped in share/ndrl/tools/plot, one per
 // experiment (sweep.py for a sweep directory), with Debian's python3 (another python3 may come
-// first on PATH).
+// first on PATH), run without a shell: the directories reach the script verbatim, whatever they
+// hold.
 int run_plot_script(const std::string& name, const std::vector<std::string>& dirs, const std::string& out) {
   const auto script = data_path("tools/plot") / (name + ".py");
   if (!std::filesystem::exists(script)) throw BadInput("plot: no figures are defined for experiment '" + name + "'");
-  const char* python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  std::string command = std::string(python) + " '" + script.string() + "'";
-  if (!out.empty()) command += " --out '" + out + "'";
-  for (const auto& dir : dirs) command += " '" + dir + "'";
-  std::fflush(stdout);  // what was printed before comes first
-  const int rc = std::system(command.c_str());
-  if (rc != 0) throw Error(ExitCode::failure, "plot: " + script.string() + " failed (status " + std::to_string(rc) + ")");
+  std::vector<std::string> argv{std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3",
+                                script.string()};
+  if (!out.empty()) argv.push_back("--out=" + out);  // one word, so an --out starting with '-' stays a value
+  argv.push_back("--");                               // and a directory starting with '-' a directory
+  argv.insert(argv.end(), dirs.begin(), dirs.end());
+  const ProcessResult result = run_process(argv);
+  if (result.exit_code != 0)
+    throw Error(ExitCode::failure,
+                "plot: " + script.string() + " failed (exit status " + std::to_string(result.exit_code) + ")");
   return 0;
 }
 
