@@ -2,9 +2,12 @@
 #include <mujoco/mujoco.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -171,7 +174,8 @@ int cmd_run(const std::string& config_path, const std::string& out, const std::v
 // Figures are drawn by the matplotlib scripts shipped in share/ndrl/tools/plot, one per
 // experiment (sweep.py for a sweep directory), with Debian's python3 (another python3 may come
 // first on PATH), run without a shell: the directories reach the script verbatim, whatever they
-// hold.
+// hold. Exit status 2 is the script's answer to bad input (a run without its results yet), said
+// on one line of stderr already, so it is returned as it is.
 int run_plot_script(const std::string& name, const std::vector<std::string>& dirs, const std::string& out) {
   const auto script = data_path("tools/plot") / (name + ".py");
   if (!std::filesystem::exists(script)) throw BadInput("plot: no figures are defined for experiment '" + name + "'");
@@ -181,18 +185,51 @@ int run_plot_script(const std::string& name, const std::vector<std::string>& dir
   argv.push_back("--");                               // and a directory starting with '-' a directory
   argv.insert(argv.end(), dirs.begin(), dirs.end());
   const ProcessResult result = run_process(argv);
+  if (result.exit_code == static_cast<int>(ExitCode::bad_input)) return result.exit_code;
   if (result.exit_code != 0)
     throw Error(ExitCode::failure,
                 "plot: " + script.string() + " failed (exit status " + std::to_string(result.exit_code) + ")");
   return 0;
 }
 
-// The experiment a run directory holds (its config.yaml's `experiment`).
+// The experiment a run directory holds (its config.yaml's `experiment`; fit-model's has none).
 std::string run_experiment_name(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::exists(dir, ec)) throw BadInput("plot: '" + dir.string() + "' does not exist");
+  if (!std::filesystem::is_directory(dir, ec))
+    throw BadInput("plot: '" + dir.string() + "' is not a directory (give run directories or a sweep directory)");
   const auto config_file = dir / "config.yaml";
-  if (!std::filesystem::exists(config_file)) throw BadInput("'" + dir.string() + "' is not a run directory (no config.yaml)");
-  const YAML::Node config = YAML::Load(read_file(config_file));
-  return config["experiment"] ? config["experiment"].Scalar() : "fit-model";
+  if (!std::filesystem::is_regular_file(config_file, ec))
+    throw BadInput("plot: '" + dir.string() + "' is not a run directory (no config.yaml)");
+  const Config config = Config::from_file(config_file.string());  // names the file when it is not YAML
+  const YAML::Node experiment = config.root()["experiment"];
+  if (!experiment) return "fit-model";
+  // The name picks the script that runs: only a known experiment, never a path.
+  const auto names = experiments::experiment_names();
+  if (!experiment.IsScalar() || std::find(names.begin(), names.end(), experiment.Scalar()) == names.end()) {
+    std::string known;
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+    throw BadInput("plot: '" + config_file.string() + "': experiment '" +
+                   (experiment.IsScalar() ? experiment.Scalar() : "<not a name>") + "' must be one of " + known);
+  }
+  return experiment.Scalar();
+}
+
+// `--out` is probed before any work: a directory is made and removed at once in the nearest part
+// of the path that exists, so a path under /proc, under a regular file, or in a read-only
+// directory or file system fails here, on one line, and nothing is left behind.
+void require_writable_out(const std::string& out) {
+  if (out.empty()) return;
+  std::error_code ec;
+  std::filesystem::path existing = std::filesystem::absolute(out, ec);
+  while (!std::filesystem::exists(existing, ec) && existing.has_relative_path()) existing = existing.parent_path();
+  if (!std::filesystem::is_directory(existing, ec))
+    throw BadInput("plot: --out '" + out + "' cannot be made: '" + existing.string() + "' is not a directory");
+  std::string probe = (existing / ".ndrl-plot-probe-XXXXXX").string();
+  if (::mkdtemp(probe.data()) == nullptr)
+    throw BadInput("plot: --out '" + out + "' cannot be written: no directory can be made in '" + existing.string() +
+                   "' (" + std::strerror(errno) + ")");
+  std::filesystem::remove(probe, ec);
 }
 
 // A sweep directory: the aggregate (summary.csv, curves.csv, figures/curve_*, figures/iqm), then
@@ -201,7 +238,7 @@ std::string run_experiment_name(const std::filesystem::path& dir) {
 int plot_sweep(const std::string& dir, const std::string& out) {
   const auto sweep = experiments::load_sweep(dir);
   experiments::aggregate_sweep(sweep);
-  run_plot_script("sweep", {dir}, out);
+  if (const int rc = run_plot_script("sweep", {dir}, out); rc != 0) return rc;
   std::map<std::string, std::vector<std::string>> done;  // experiment -> finished cell dirs
   for (const auto& cell : sweep.cells) {
     const auto cell_dir = sweep.cell_dir(cell);
@@ -212,12 +249,13 @@ int plot_sweep(const std::string& dir, const std::string& out) {
   for (const auto& [experiment, dirs] : done) {
     if (!std::filesystem::exists(data_path("tools/plot") / (experiment + ".py"))) continue;
     std::printf("%s figures of %zu finished cell(s):\n", experiment.c_str(), dirs.size());
-    run_plot_script(experiment, dirs, (figures / experiment).string());
+    if (const int rc = run_plot_script(experiment, dirs, (figures / experiment).string()); rc != 0) return rc;
   }
   return 0;
 }
 
 int cmd_plot(const std::vector<std::string>& run_dirs, const std::string& out) {
+  require_writable_out(out);
   if (run_dirs.size() == 1 && experiments::is_sweep_dir(run_dirs[0])) return plot_sweep(run_dirs[0], out);
   std::string experiment;
   for (const auto& dir : run_dirs) {

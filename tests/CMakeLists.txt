@@ -45,7 +45,7 @@ set_tests_properties(e2e.cartpole_adaptation PROPERTIES LABELS "e2e")
 add_test(NAME e2e.mujoco_planning
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/mujoco_planning_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
 set_tests_properties(e2e.mujoco_planning PROPERTIES LABELS "e2e")
-# `ndrl plot` on a run directory named with shell syntax.
+# `ndrl plot` on a run directory named with shell syntax, and its bad-input errors.
 add_test(NAME e2e.plot_hostile_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/plot_hostile_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
 set_tests_properties(e2e.plot_hostile_input PROPERTIES LABELS "e2e")

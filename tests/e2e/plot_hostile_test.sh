@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # `ndrl plot` on hostile input. A run directory (and an --out) whose name holds shell syntax, a
-# quote, `;`, `$(touch PWNED)` and a newline, plots like any other and runs nothing.
+# quote, `;`, `$(touch PWNED)` and a newline, plots like any other and runs nothing. A run without
+# its results, an --out that cannot be written, a corrupt config.yaml, a directory that is not a
+# run directory or does not exist: exit status 2, one line on stderr, nothing left behind.
 set -u
 ndrl=$(realpath "$1"); root=$(realpath "$2")  # absolute: the test runs from its own folder
 tmp=$(mktemp -d)
@@ -34,6 +36,44 @@ if "$ndrl" plot "$hostile" --out "$out" >"$logs/plot-out.log" 2>&1; then
 else
   fail "plot --out:"; cat "$logs/plot-out.log"
 fi
+
+# Bad input: exit 2, one line naming the culprit, and the directories involved stay as they were.
+expect_bad_input() {  # expect_bad_input "needle" args...
+  local needle="$1"; shift
+  "$ndrl" "$@" >"$logs/out" 2>"$logs/err"
+  local rc=$? lines
+  lines=$(wc -l <"$logs/err")
+  if [ "$rc" -ne 2 ] || [ "$lines" -ne 1 ] || ! grep -qF -- "$needle" "$logs/err"; then
+    fail "ndrl $* -> rc=$rc, stderr lines=$lines, wanted rc=2, one line containing '$needle':"; cat "$logs/err"
+  else
+    echo "ok: ndrl $* -> $(cat "$logs/err")"
+  fi
+}
+cases="$tmp/cases"
+mkdir -p "$cases/unfinished" "$cases/corrupt" "$cases/not-a-run" "$cases/bad-experiment" "$cases/readonly"
+cp "$hostile/config.yaml" "$cases/unfinished/"
+printf 'experiment: [cartpole-transition\nseed: 0\n' >"$cases/corrupt/config.yaml"
+printf 'experiment: ../../../../tmp/evil\n' >"$cases/bad-experiment/config.yaml"
+touch "$cases/a-file"
+chmod 555 "$cases/readonly"
+snapshot() { find "$tmp" -path "$logs" -prune -o -print | sort; }
+snapshot >"$logs/before"
+
+expect_bad_input "'$cases/unfinished' has no paths.csv yet (the run has not finished)" plot "$cases/unfinished"
+expect_bad_input "'$cases/corrupt/config.yaml'" plot "$cases/corrupt"
+expect_bad_input "experiment '../../../../tmp/evil' must be one of" plot "$cases/bad-experiment"
+expect_bad_input "'$cases/not-a-run' is not a run directory (no config.yaml)" plot "$cases/not-a-run"
+expect_bad_input "'$cases/missing' does not exist" plot "$cases/missing"
+expect_bad_input "'$cases/a-file' is not a directory" plot "$cases/a-file"
+expect_bad_input "--out '/proc/ndrl-figures' cannot be written" plot "$hostile" --out /proc/ndrl-figures
+expect_bad_input "--out '$cases/a-file/figures' cannot be made: '$cases/a-file' is not a directory" \
+  plot "$hostile" --out "$cases/a-file/figures"
+if [ "$(id -u)" -ne 0 ]; then  # root writes into a mode 555 directory
+  expect_bad_input "--out '$cases/readonly/figures' cannot be written" plot "$hostile" --out "$cases/readonly/figures"
+fi
+snapshot >"$logs/after"
+cmp -s "$logs/before" "$logs/after" || { fail "bad input left files behind:"; diff "$logs/before" "$logs/after"; }
+chmod 755 "$cases/readonly"
 
 pwned=$(find "$tmp" -name PWNED)
 [ -z "$pwned" ] || fail "an injected command ran: $pwned"

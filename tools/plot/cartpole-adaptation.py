@@ -27,7 +27,7 @@ COLORS = {"source": "0.35", "ode": "tab:blue", "sde": "tab:orange", "ens": "tab:
 
 
 def main():
-    args = parse_args(__doc__)
+    args = parse_args(__doc__, needs=("adaptation.csv",))
     # (setting, policy) -> pole length -> [per-seed mean returns]
     curves = defaultdict(lambda: defaultdict(list))
     efficiency = defaultdict(list)  # (setting, model, train transitions) -> [per-seed raw MSEs]

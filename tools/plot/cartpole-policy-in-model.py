@@ -17,7 +17,7 @@ COLORS = {"oracle": "0.3", "ode": "tab:blue", "sde": "tab:orange", "ens": "tab:g
 
 
 def main():
-    args = parse_args(__doc__)
+    args = parse_args(__doc__, needs=("returns.csv", "summary.csv"))
     pooled = defaultdict(list)
     per_seed = defaultdict(dict)
     returns = defaultdict(lambda: defaultdict(list))  # run -> policy -> returns

@@ -34,7 +34,7 @@ def load_paths(run_dir):
 
 
 def main():
-    args = parse_args(__doc__)
+    args = parse_args(__doc__, needs=("paths.csv", "distribution_match.csv"))
     labels, paths = load_paths(args.run_dirs[0])
     match = read_csv(os.path.join(args.run_dirs[0], "distribution_match.csv"))
     t_indices = sorted({int(r["t_index"]) for r in match})

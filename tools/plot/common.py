@@ -2,6 +2,7 @@
 import argparse
 import csv
 import os
+import sys
 
 import matplotlib
 
@@ -9,11 +10,19 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def parse_args(description):
+def parse_args(description, needs):
+    """The run directories and --out; `needs` are the result files the script reads from every
+    run. A run without one of them (not finished yet) is bad input: one line on stderr and exit
+    status 2 (which `ndrl plot` passes on), before the figure directory is made."""
     parser = argparse.ArgumentParser(description=description)
     parser.add_argument("run_dirs", nargs="+", help="run directories of one experiment")
     parser.add_argument("--out", help="figure directory (default <first run dir>/figures)")
     args = parser.parse_args()
+    for run in args.run_dirs:
+        for name in needs:
+            if not os.path.isfile(os.path.join(run, name)):
+                print(f"ndrl: plot: '{run}' has no {name} yet (the run has not finished)", file=sys.stderr)
+                sys.exit(2)
     args.out = args.out or os.path.join(args.run_dirs[0], "figures")
     os.makedirs(args.out, exist_ok=True)
     return args

@@ -41,7 +41,7 @@ def env_label(cfg):
 
 
 def main():
-    args = parse_args(__doc__)
+    args = parse_args(__doc__, needs=("eval.csv",))
     # env -> method -> seed -> (steps, mean returns)
     curves = defaultdict(lambda: defaultdict(dict))
     predictions = []
