@@ -2,13 +2,14 @@
 # ndrl sweep --launcher slurm against a real single-node Slurm cluster that this script starts
 # on localhost (munged, slurmctld, slurmd from Debian's munge and slurm-wlm, all state in a
 # temporary folder, stopped on exit): a 4-cell tiny cartpole-transition sweep as one job array,
-# run to completion, every cell's outputs checked. Where the cluster cannot run here (not
+# submitted held (so `sweep status` sees it queued however slowly it looks), released, run to
+# completion, every cell's outputs checked. Where the cluster cannot run here (not
 # root, packages missing, a daemon refuses) it says why and exits 77 (ctest: skipped).
 set -u
 ndrl="$1"; root="$2"
 skip() { echo "SKIP: $*"; exit 77; }
 [ "$(id -u)" -eq 0 ] || skip "starting slurmd needs root"
-for tool in munged mungekey slurmctld slurmd sbatch squeue sinfo scancel; do
+for tool in munged mungekey slurmctld slurmd sbatch squeue sinfo scancel scontrol; do
   command -v "$tool" >/dev/null || skip "$tool is missing (scripts/install-deps installs slurm-wlm and munge)"
 done
 
@@ -106,23 +107,32 @@ sbatch --test-only "$script" >"$tmp/test-only.log" 2>&1 && grep -q "to start at"
 grep -q '^#SBATCH --array=0-1%2$' "$script" || fail "--cells 1,3 array line: $(grep array "$script")"
 [ "$(tr '\n' ' ' <"$out/slurm/array.cells")" = "1 3 " ] || fail "--cells 1,3 array.cells: $(cat "$out/slurm/array.cells")"
 
-"$ndrl" sweep "$tmp/tiny.yaml" --launcher slurm --out "$out" >"$tmp/submit.log" 2>&1 || { fail "submit"; cat "$tmp/submit.log"; }
+# The array is submitted held: this sbatch (Slurm 22.05) reads no SBATCH_HOLD, so an `sbatch`
+# first on ndrl's PATH adds --hold to the real one. Until `scontrol release` the job stays
+# PENDING, whatever the machine's load, so the checks of a queued job below cannot race it.
+mkdir "$tmp/bin"
+printf '#!/bin/sh\nexec %q --hold "$@"\n' "$(command -v sbatch)" >"$tmp/bin/sbatch"
+chmod +x "$tmp/bin/sbatch"
+PATH="$tmp/bin:$PATH" "$ndrl" sweep "$tmp/tiny.yaml" --launcher slurm --out "$out" >"$tmp/submit.log" 2>&1 ||
+  { fail "submit"; cat "$tmp/submit.log"; }
 job=$(cat "$out/slurm/job_id" 2>/dev/null)
 [ -n "$job" ] && grep -q "submitted Slurm job $job: 4 array tasks" "$tmp/submit.log" || fail "no job id recorded: $(cat "$tmp/submit.log")"
 # A second submission while the job is queued is refused.
 "$ndrl" sweep "$tmp/tiny.yaml" --launcher slurm --out "$out" >"$tmp/again.log" 2>&1
-[ $? -eq 2 ] && grep -q "still queued or running" "$tmp/again.log" || echo "note: the job left the queue before the resubmission check"
+[ $? -eq 2 ] && grep -q "still queued or running" "$tmp/again.log" || { fail "resubmission while queued:"; cat "$tmp/again.log"; }
+# sweep status shows squeue's view of every held task, the cells themselves not started.
+"$ndrl" sweep status "$out" >"$tmp/held.log" 2>&1 || { fail "sweep status of the held job"; cat "$tmp/held.log"; }
+[ "$(grep -c "slurm PENDING" "$tmp/held.log")" -eq 4 ] && grep -q "4 cells: 0 done 0 running 0 failed 0 interrupted 4 pending" "$tmp/held.log" ||
+  { fail "sweep status of the held job does not show 4 pending cells, slurm PENDING:"; cat "$tmp/held.log"; squeue -r -j "$job"; }
+scontrol release "$job" || fail "scontrol release $job"
 
-seen_squeue=0
 for ((i = 0; i < 480; i++)); do
   "$ndrl" sweep status "$out" >"$tmp/status.log" 2>&1
-  grep -qE "slurm (RUNNING|PENDING|CONFIGURING|COMPLETING)" "$tmp/status.log" && seen_squeue=1
   grep -q "4 cells: 4 done" "$tmp/status.log" && [ -z "$(squeue -h -j "$job" 2>/dev/null)" ] && break
   grep -qE " [1-9][0-9]* failed" "$tmp/status.log" && break
   sleep 0.5
 done
 grep -q "4 cells: 4 done" "$tmp/status.log" || { fail "the sweep did not finish:"; cat "$tmp/status.log"; logs; cat "$out"/slurm/*.out; }
-[ "$seen_squeue" -eq 1 ] || fail "sweep status never showed a live squeue state (PENDING, CONFIGURING, RUNNING, COMPLETING)"
 for c in 000-seed-0 001-seed-1 002-seed-2 003-seed-3; do
   d="$out/cells/$c"
   grep -q '^state: done' "$d/sweep-status" || fail "$c: $(cat "$d/sweep-status")"
