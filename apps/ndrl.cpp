@@ -3,11 +3,9 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -228,23 +226,6 @@ std::string run_experiment_name(const std::filesystem::path& dir) {
   return experiment.Scalar();
 }
 
-// `--out` is probed before any work: a directory is made and removed at once in the nearest part
-// of the path that exists, so a path under /proc, under a regular file, or in a read-only
-// directory or file system fails here, on one line, and nothing is left behind.
-void require_writable_out(const std::string& out) {
-  if (out.empty()) return;
-  std::error_code ec;
-  std::filesystem::path existing = std::filesystem::absolute(out, ec);
-  while (!std::filesystem::exists(existing, ec) && existing.has_relative_path()) existing = existing.parent_path();
-  if (!std::filesystem::is_directory(existing, ec))
-    throw BadInput("plot: --out '" + out + "' cannot be made: '" + existing.string() + "' is not a directory");
-  std::string probe = (existing / ".ndrl-plot-probe-XXXXXX").string();
-  if (::mkdtemp(probe.data()) == nullptr)
-    throw BadInput("plot: --out '" + out + "' cannot be written: no directory can be made in '" + existing.string() +
-                   "' (" + std::strerror(errno) + ")");
-  std::filesystem::remove(probe, ec);
-}
-
 // A sweep directory: the aggregate (summary.csv, curves.csv, figures/curve_*, figures/iqm), then
 // each experiment's own figures and claims over the sweep's finished cells (its seeds together)
 // in figures/<experiment>/, as `ndrl plot CELL_DIR...` would draw them.
@@ -268,7 +249,7 @@ int plot_sweep(const std::string& dir, const std::string& out) {
 }
 
 int cmd_plot(const std::vector<std::string>& run_dirs, const std::string& out) {
-  require_writable_out(out);
+  if (!out.empty()) require_writable_dir("--out", out);
   if (run_dirs.size() == 1 && experiments::is_sweep_dir(run_dirs[0])) return plot_sweep(run_dirs[0], out);
   std::string experiment;
   for (const auto& dir : run_dirs) {

@@ -8,6 +8,7 @@ fragment, and leaves nothing at a `{fresh}` path. Arguments are split like a she
 
   {root}  the source tree         {tmp}   this run's scratch directory (the working directory)
   {fresh} a path that must not exist after the row (a run directory never to be made)
+No row may make {tmp}/PWNED (the shell-injection rows try to).
   {long_dir} a path of 4,070 characters   {long_name} a path with a 300-byte component
 
 Usage: bad_inputs_test.py NDRL ROOT
@@ -130,6 +131,8 @@ def run_row(tmp, row):
         problems.append(f"stderr lacks '{fragment}'")
     if os.path.exists(fresh):
         problems.append(f"{fresh} was created")
+    if os.path.exists(os.path.join(tmp, "PWNED")):
+        problems.append("a shell ran text from the arguments (PWNED exists)")
     shown = stderr if len(stderr) < 400 else stderr[:400] + "..."
     if problems:
         return False, f"FAIL line {number}: ndrl {args}: {'; '.join(problems)}\n  stderr: {shown}"

@@ -65,11 +65,12 @@ expect_bad_input "experiment '../../../../tmp/evil' must be one of" plot "$cases
 expect_bad_input "'$cases/not-a-run' is not a run directory (no config.yaml)" plot "$cases/not-a-run"
 expect_bad_input "'$cases/missing' does not exist" plot "$cases/missing"
 expect_bad_input "'$cases/a-file' is not a directory" plot "$cases/a-file"
-expect_bad_input "--out '/proc/ndrl-figures' cannot be written" plot "$hostile" --out /proc/ndrl-figures
-expect_bad_input "--out '$cases/a-file/figures' cannot be made: '$cases/a-file' is not a directory" \
+expect_bad_input "field '--out' = /proc/ndrl-figures: must be a directory that can be created and written (no directory can be made in '/proc'" \
+  plot "$hostile" --out /proc/ndrl-figures
+expect_bad_input "field '--out' = $cases/a-file/figures: must be a directory that can be created and written ('$cases/a-file' is not a directory)" \
   plot "$hostile" --out "$cases/a-file/figures"
 if [ "$(id -u)" -ne 0 ]; then  # root writes into a mode 555 directory
-  expect_bad_input "--out '$cases/readonly/figures' cannot be written" plot "$hostile" --out "$cases/readonly/figures"
+  expect_bad_input "field '--out' = $cases/readonly/figures: must be a directory that can be created and written" plot "$hostile" --out "$cases/readonly/figures"
 fi
 snapshot >"$logs/after"
 cmp -s "$logs/before" "$logs/after" || { fail "bad input left files behind:"; diff "$logs/before" "$logs/after"; }

@@ -46,17 +46,24 @@ void write_file_atomic(const fs::path& path, std::string_view content) {
 
 namespace {
 
-// Makes `dir` and proves it takes a new file; the reason it does not, or "".
+// Whether `dir` exists and takes new entries, or can be made: a directory is made and removed at
+// once in its nearest existing part, so a path under /proc, under a regular file, with a name
+// over the file system's limit, or in a read-only file system fails here and nothing is left
+// behind. The reason it cannot, or "".
 std::string probe_directory(const fs::path& dir) {
   std::error_code ec;
-  fs::create_directories(dir, ec);
+  fs::path existing = fs::absolute(dir, ec);
   if (ec) return ec.message();
-  if (!fs::is_directory(dir, ec)) return "not a directory";
-  const fs::path probe = dir / (".ndrl-probe-" + std::to_string(::getpid()));
-  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) return std::strerror(errno);
-  ::close(fd);
-  ::unlink(probe.c_str());
+  while (!fs::exists(existing, ec) && existing.has_relative_path()) existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec)) return "'" + existing.string() + "' is not a directory";
+  // The first missing component must be a valid name there (NAME_MAX), which mkdtemp alone
+  // would not show.
+  const fs::path missing = fs::absolute(dir, ec).lexically_relative(existing);
+  for (const auto& part : missing)
+    if (part.string().size() > NAME_MAX) return std::strerror(ENAMETOOLONG);
+  std::string probe = (existing / ".ndrl-probe-XXXXXX").string();
+  if (::mkdtemp(probe.data()) == nullptr) return "no directory can be made in '" + existing.string() + "': " + std::strerror(errno);
+  fs::remove(probe, ec);
   return "";
 }
 
@@ -68,9 +75,10 @@ void require_writable_file(const std::string& flag, const fs::path& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw_bad_value(flag, path.string(), allowed + " (it is a directory)");
   if (path.string().size() + 16 >= PATH_MAX) throw_bad_value(flag, path.string(), allowed + " (path too long)");
+  if (path.filename().string().size() > NAME_MAX) throw_bad_value(flag, path.string(), allowed + " (file name too long)");
   const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
   const std::string reason = probe_directory(parent);
-  if (!reason.empty()) throw_bad_value(flag, path.string(), allowed + " (" + parent.string() + ": " + reason + ")");
+  if (!reason.empty()) throw_bad_value(flag, path.string(), allowed + " (" + reason + ")");
 }
 
 void require_writable_dir(const std::string& flag, const fs::path& dir) {

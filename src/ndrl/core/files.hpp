@@ -13,11 +13,12 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
 
 // Output paths checked before any work, so a long run never fails at its first write. Each throws
 // BadInput "field '<flag>' = <path>: <what is allowed> (<reason>)".
+// Nothing is made: the nearest existing part of the path must take a new directory.
 // A file to be written: a non-empty path, not a directory, whose folder exists or can be made
-// (it is made) and takes a new file.
+// and takes new entries.
 void require_writable_file(const std::string& flag, const std::filesystem::path& path);
-// A directory to hold a run: it exists or can be made (it is made), takes new files, and its path
-// leaves room (kMaxRelativeName bytes) for the longest name the run writes below it.
+// A directory to hold a run or figures: it exists or can be made, takes new entries, and its path
+// leaves room (kMaxRelativeName bytes) for the longest name a run writes below it.
 void require_writable_dir(const std::string& flag, const std::filesystem::path& dir);
 inline constexpr std::size_t kMaxRelativeName = 256;
 
