@@ -14,7 +14,9 @@
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/files.hpp"
+#include "ndrl/core/gemm.hpp"
 #include "ndrl/core/log.hpp"
+#include "ndrl/core/run_dir.hpp"
 #include "ndrl/core/process.hpp"
 #include "ndrl/core/torch_runtime.hpp"
 #include "ndrl/envs/registry.hpp"
@@ -129,6 +131,8 @@ int cmd_doctor(int threads) {
   std::printf("ndrl doctor\n");
   std::printf("  LibTorch             %s (CPU kernels: %s)\n", torch_version().c_str(), torch_cpu_capability().c_str());
   std::printf("  MuJoCo               %s\n", mj_versionString());
+  const auto& gemm = gemm::backend();
+  std::printf("  GEMM backend         %s (%s; NDRL_GEMM=auto|onednn|openblas)\n", gemm.name.c_str(), gemm.reason.c_str());
   std::printf("  BLAS                 %s\n", blas.vendor.c_str());
   std::printf("  BLAS library         %s\n", blas.library.c_str());
   if (!blas.openblas_config.empty()) {
@@ -140,7 +144,19 @@ int cmd_doctor(int threads) {
   std::printf("  threads              %d intra-op (LibTorch reports %d)\n", threads, torch_threads());
   std::printf("  assets               %s\n", data_path("assets/mjcf").c_str());
   const double gflops = measure_matmul_gflops(512, 1.0);
-  std::printf("  matmul 512x512 fp32  %.1f GFLOP/s\n", gflops);
+  std::printf("  matmul 512x512 fp32  %.1f GFLOP/s (through LibTorch, %d thread(s))\n", gflops, threads);
+  // The planner's widest product on each backend.
+  const double openblas = gemm::measure_gflops(gemm::Backend::openblas, 1700, 256, 256, 0.5);
+  if (gemm.backend == gemm::Backend::onednn) {
+    const double onednn = gemm::measure_gflops(gemm::Backend::onednn, 1700, 256, 256, 0.5);
+    std::printf("  GEMM 1700x256x256    oneDNN %.1f GFLOP/s, OpenBLAS %.1f GFLOP/s (f32, %d thread(s))\n", onednn, openblas,
+                threads);
+  } else {
+    std::printf("  GEMM 1700x256x256    OpenBLAS %.1f GFLOP/s (f32, %d thread(s))\n", openblas, threads);
+    if (__builtin_cpu_supports("avx512f"))
+      std::printf("\nWARNING: this CPU has AVX-512 but products run on OpenBLAS (%s): about half the rate.\n",
+                  gemm.reason.c_str());
+  }
   if (blas.is_reference) {
     std::printf("\nERROR: the generic reference BLAS is live; matrix products run ~30x slower.\n"
                 "Install OpenBLAS: scripts/install-deps (or apt-get install libopenblas0-openmp).\n");
@@ -422,6 +438,7 @@ int main(int argc, char** argv) {
     init_logging(log_level);
     const int threads = resolve_threads(threads_setting);
     configure_runtime(threads);
+    set_provenance({NDRL_GIT_COMMIT, gemm::backend().name, torch_cpu_capability(), threads});
     if (*envs_cmd) return cmd_envs();
     if (*rollout_cmd) return cmd_rollout(rollout);
     if (*doctor_cmd) return cmd_doctor(threads);

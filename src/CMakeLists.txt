@@ -7,6 +7,7 @@ add_library(ndrl_core STATIC
   ndrl/core/csv.cpp
   ndrl/core/error.cpp
   ndrl/core/files.cpp
+  ndrl/core/gemm.cpp
   ndrl/core/log.cpp
   ndrl/core/metrics.cpp
   ndrl/core/process.cpp
@@ -14,7 +15,7 @@ add_library(ndrl_core STATIC
   ndrl/core/stats.cpp
   ndrl/core/run_dir.cpp)
 target_include_directories(ndrl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ndrl_core PUBLIC yaml-cpp spdlog::spdlog fmt::fmt Threads::Threads)
+target_link_libraries(ndrl_core PUBLIC yaml-cpp spdlog::spdlog fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(ndrl_core PRIVATE ${NDRL_WARNINGS})
 
 add_library(ndrl_envs STATIC

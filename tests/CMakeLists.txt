@@ -21,6 +21,7 @@ file(GLOB NDRL_TORCH_TEST_SOURCES CONFIGURE_DEPENDS
   nn/*_test.cpp dynamics/*_test.cpp train/*_test.cpp agents/*_test.cpp experiments/*_test.cpp)
 add_executable(ndrl_torch_tests
   torch_test_main.cpp
+  core/gemm_test.cpp
   envs/task_fns_test.cpp
   ${NDRL_TORCH_TEST_SOURCES})
 target_link_libraries(ndrl_torch_tests PRIVATE ndrl_torch GTest::gtest)

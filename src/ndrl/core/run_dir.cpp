@@ -1,7 +1,12 @@
 #include "ndrl/core/run_dir.hpp"
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <ctime>
 #include <exception>
 
+#include "ndrl/core/csv.hpp"
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/files.hpp"
 
@@ -9,6 +14,24 @@ namespace ndrl {
 namespace fs = std::filesystem;
 
 namespace {
+
+Provenance& process_provenance() {
+  static Provenance provenance;
+  return provenance;
+}
+
+void append_provenance(const fs::path& file) {
+  const Provenance& p = process_provenance();
+  std::string text = fs::exists(file) ? read_file(file) : "started_utc,commit,gemm_backend,cpu_kernels,threads,host,pid\n";
+  char when[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "unknown");
+  text += std::string(when) + "," + csv_field(p.commit) + "," + csv_field(p.gemm) + "," + csv_field(p.cpu_kernels) + "," +
+          std::to_string(p.threads) + "," + csv_field(host) + "," + std::to_string(::getpid()) + "\n";
+  write_file_atomic(file, text);
+}
 
 // Whether `existing`, read by this build, is the same run as `resolved`; an existing config
 // this build cannot read (a key since removed, say) is not.
@@ -43,7 +66,10 @@ RunDir RunDir::open(const fs::path& path, const std::string& resolved_config_yam
     write_file_atomic(config, resolved_config_yaml);
   }
   fs::create_directories(dir.checkpoints());
+  append_provenance(dir.file("provenance.csv"));
   return dir;
 }
+
+void set_provenance(Provenance provenance) { process_provenance() = std::move(provenance); }
 
 }  // namespace ndrl

@@ -7,6 +7,16 @@
 
 namespace ndrl {
 
+// What produced a run, set once by main(): RunDir::open appends a row of it to the run's
+// provenance.csv at every start, so a resumed run says which build did each part.
+struct Provenance {
+  std::string commit = "unknown";  // git describe of the source tree at configure time
+  std::string gemm = "unknown";    // the GEMM backend (core/gemm.hpp)
+  std::string cpu_kernels = "unknown";  // LibTorch's CPU capability (AVX2, AVX512)
+  int threads = 0;                 // LibTorch intra-op threads
+};
+void set_provenance(Provenance provenance);
+
 class RunDir {
  public:
   // Creates `path` (and checkpoints/) and writes config.yaml, or reopens a directory that

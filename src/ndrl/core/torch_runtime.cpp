@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "ndrl/core/error.hpp"
+#include "ndrl/core/gemm.hpp"
 
 namespace ndrl {
 
@@ -24,6 +25,7 @@ int resolve_threads(const std::string& setting) {
 }
 
 void configure_runtime(int threads) {
+  gemm::backend();  // chosen now, so that a backend that cannot run stops the program before any work
   mallopt(M_MMAP_THRESHOLD, 64 << 20);
   mallopt(M_TRIM_THRESHOLD, 128 << 20);
   torch::set_num_threads(threads);
@@ -36,7 +38,8 @@ void configure_runtime(int threads) {
 
 BlasInfo detect_blas() {
   BlasInfo info;
-  void* sgemm = dlsym(RTLD_DEFAULT, "sgemm_");
+  // The BLAS library's own sgemm_, behind ndrl's interposed one (core/gemm.hpp).
+  void* sgemm = dlsym(RTLD_NEXT, "sgemm_");
   Dl_info where{};
   if (sgemm && dladdr(sgemm, &where) && where.dli_fname) {
     std::error_code ec;
