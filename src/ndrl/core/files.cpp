@@ -1,8 +1,10 @@
 #include "ndrl/core/files.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -14,6 +16,23 @@
 
 namespace ndrl {
 namespace fs = std::filesystem;
+
+namespace {
+
+// Test hook (tests/e2e/kill_at_write_test.sh): NDRL_TEST_KILL_AT_WRITE=N makes the process
+// SIGKILL itself in its N-th atomic write, once the temporary file is complete and before the
+// rename: the worst moment for a kill, aimed at each write of a run in turn. Unset, as always
+// outside tests, it does nothing.
+void kill_here_if_asked() {
+  static const long target = [] {
+    const char* n = std::getenv("NDRL_TEST_KILL_AT_WRITE");
+    return n ? std::strtol(n, nullptr, 10) : 0L;
+  }();
+  static std::atomic<long> writes{0};
+  if (target > 0 && ++writes == target) ::kill(::getpid(), SIGKILL);
+}
+
+}  // namespace
 
 void write_file_atomic(const fs::path& path, std::string_view content) {
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
@@ -36,6 +55,7 @@ void write_file_atomic(const fs::path& path, std::string_view content) {
     ::unlink(tmp.c_str());
     throw Error(ExitCode::failure, "cannot flush '" + tmp.string() + "': " + std::strerror(errno));
   }
+  kill_here_if_asked();
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string reason = std::strerror(errno);
     ::unlink(tmp.c_str());
