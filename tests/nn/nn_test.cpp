@@ -190,4 +190,38 @@ TEST(Checkpoint, RoundTripsModulesOptimizersAndTensorsBitForBit) {
   EXPECT_THROW(load.from_bytes(bytes.substr(0, bytes.size() / 2), "half.pt"), BadInput);
 }
 
+// The metrics a run's step saves in its checkpoint: read back bit for bit, and absent (so the
+// caller falls back) from a file written before they were saved.
+TEST(Checkpoint, MetricsAreOptionalAndReadBackExactly) {
+  MetricsLog log;
+  log.add(0, "ode", "train_loss", 0.1 + 0.2);
+  log.add(7, "sac-sde.train", "episode_return", -1e-300);
+  at::Tensor weights = torch::randn({3});
+  Checkpoint with;
+  with.add("weights", weights);
+  MetricsTensors saved(log);
+  saved.add_to(with, "metrics.");
+  Checkpoint without;
+  without.add("weights", weights);
+
+  at::Tensor w;
+  Checkpoint load;
+  load.add("weights", w);
+  MetricsTensors read;
+  read.add_to(load, "metrics.", /*optional=*/true);
+  load.from_bytes(without.to_bytes());
+  EXPECT_FALSE(read.present());
+  load.from_bytes(with.to_bytes());
+  ASSERT_TRUE(read.present());
+  const MetricsLog back = read.log("test");
+  ASSERT_EQ(back.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(back.rows()[i].step, log.rows()[i].step);
+    EXPECT_EQ(back.rows()[i].phase, log.rows()[i].phase);
+    EXPECT_EQ(back.rows()[i].metric, log.rows()[i].metric);
+    EXPECT_EQ(back.rows()[i].value, log.rows()[i].value);
+  }
+  EXPECT_TRUE(torch::equal(w, weights));
+}
+
 }  // namespace ndrl::nn

@@ -443,9 +443,9 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
   // The source models and policy, each checkpointed when done (or reused from sources_from).
   const bool reuse = !c.sources_from.empty();
   const std::filesystem::path source_dir = reuse ? std::filesystem::path(c.sources_from) / "checkpoints" : dir.checkpoints();
+  // Their metrics: each finished source saves them, and a rerun takes them from there.
   const auto source_metrics_file = dir.checkpoints() / "source-metrics.csv";
   MetricsLog source_metrics;
-  if (std::filesystem::exists(source_metrics_file)) source_metrics = MetricsLog::read(source_metrics_file);
   Sources sources;
   const bool needs_models = has(c.policies, "ode") || has(c.policies, "sde");
   if (needs_models) {
@@ -462,6 +462,7 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
   const auto policy_file = source_dir / "sac-source.pt";
   if (std::filesystem::exists(policy_file)) {
     sources.policy->load(policy_file);
+    if (!reuse) restore_step_metrics(policy_file, source_metrics, source_metrics_file);
     log->info("reusing the source policy in {}", policy_file.string());
   } else {
     if (reuse) throw BadInput("source policy '" + policy_file.string() + "' does not exist");
@@ -472,8 +473,9 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
     MetricsLog m;
     const auto r = agents::train_sac_cartpole(*sources.policy, *train_env, *eval_env, loop, &m);
     for (const auto& row : m.rows()) source_metrics.add(row.step, "source-sac." + row.phase, row.metric, row.value);
-    source_metrics.write(source_metrics_file);
-    sources.policy->save(policy_file);
+    nn::Checkpoint step;
+    sources.policy->add_to(step, "sac");  // as Sac::save, with the metrics
+    save_step(step, policy_file, source_metrics, source_metrics_file);
     log->info("source policy: {} episodes, {} steps, source-env return {:.1f} +- {:.1f}", r.episodes, r.env_steps,
               r.final_eval.mean_return, r.final_eval.std_return);
   }

@@ -13,6 +13,7 @@
 #include "ndrl/dynamics/learned_env.hpp"
 #include "ndrl/envs/registry.hpp"
 #include "ndrl/experiments/registry.hpp"
+#include "ndrl/nn/checkpoint.hpp"
 
 namespace ndrl::experiments {
 
@@ -46,8 +47,7 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
   auto env = envs::make_env(c.fit.env, c.fit.env_options, c.fit.seed);
   const auto& spec = env->spec();
 
-  MetricsLog metrics;
-  if (std::filesystem::exists(dir.file("metrics.csv"))) metrics = MetricsLog::read(dir.file("metrics.csv"));
+  MetricsLog metrics;  // each finished fit and policy saves it, and a rerun takes it from there
   const std::filesystem::path model_dir = c.models_from.empty() ? dir.checkpoints() : std::filesystem::path(c.models_from) / "checkpoints";
 
   std::unique_ptr<FittedModels> models, ensemble;
@@ -73,6 +73,7 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
     const auto result_file = dir.checkpoints() / ("returns-" + policy + ".csv");
     if (std::filesystem::exists(agent_file) && std::filesystem::exists(result_file)) {
       log->info("policy {}: reusing the finished result in {}", policy, result_file.string());
+      restore_step_metrics(agent_file, metrics, dir.file("metrics.csv"));
     } else {
       const std::uint64_t policy_seed = Rng::derive(seed, "policy." + policy).next_u64();
       std::unique_ptr<envs::Env> train_env;
@@ -96,7 +97,6 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
       log->info("policy {}: SAC in {} (up to {} episodes)", policy, train_env->spec().name, loop.n_episodes + 1);
       const auto result = agents::train_sac_cartpole(agent, *train_env, *eval_env, loop, &policy_metrics);
       for (const auto& row : policy_metrics.rows()) metrics.add(row.step, "sac-" + policy + "." + row.phase, row.metric, row.value);
-      metrics.write(dir.file("metrics.csv"));
       std::string rows;
       for (std::size_t e = 0; e < result.final_eval.returns.size(); ++e)
         rows += policy + "," + std::to_string(e) + "," + format_double(result.final_eval.returns[e]) + "," +
@@ -104,7 +104,9 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
       rows += "#summary," + format_double(result.final_eval.mean_return) + "," + format_double(result.final_eval.std_return) +
               "," + std::to_string(result.final_eval.returns.size()) + "," + std::to_string(result.env_steps) + "," +
               std::to_string(result.updates) + "\n";
-      agent.save(agent_file);
+      nn::Checkpoint step;
+      agent.add_to(step, "sac");  // as Sac::save, with the metrics
+      save_step(step, agent_file, metrics, dir.file("metrics.csv"));
       write_file_atomic(result_file, rows);
       log->info("policy {}: {} training steps, real-env return {:.1f} +- {:.1f} over {} episodes", policy,
                 result.env_steps, result.final_eval.mean_return, result.final_eval.std_return,

@@ -47,9 +47,9 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
   auto env = envs::make_env(c.fit.env, c.fit.env_options, c.fit.seed);
   const auto& spec = env->spec();
 
-  // Each trained model is checkpointed as soon as it is done, so a rerun resumes after it.
+  // Each trained model is checkpointed, with the metrics so far, as soon as it is done, so a
+  // rerun resumes after it.
   MetricsLog metrics;
-  if (std::filesystem::exists(dir.file("metrics.csv"))) metrics = MetricsLog::read(dir.file("metrics.csv"));
 
   FittedModels models(c.fit, spec);
   fit_or_load(models, *env, dir.checkpoints() / "models.pt", metrics, dir.file("metrics.csv"));

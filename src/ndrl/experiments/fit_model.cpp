@@ -290,18 +290,38 @@ void FittedModels::fit_gan(dynamics::TransitionModel& model, const train::Window
                  gan.critic_loss, gan.generator_loss, gan.gradient_penalty, gan.w_distance);
 }
 
+void save_step(nn::Checkpoint step, const std::filesystem::path& file, const MetricsLog& metrics,
+               const std::filesystem::path& metrics_file) {
+  metrics.write(metrics_file);
+  nn::MetricsTensors log(metrics);
+  log.add_to(step, "metrics.");
+  step.save(file);
+}
+
+void restore_step_metrics(const std::filesystem::path& file, MetricsLog& metrics,
+                          const std::filesystem::path& metrics_file) {
+  nn::Checkpoint step;
+  nn::MetricsTensors log;
+  log.add_to(step, "metrics.", /*optional=*/true);
+  step.load(file);
+  if (log.present())
+    metrics = log.log(file.string());
+  else if (std::filesystem::exists(metrics_file))
+    metrics = MetricsLog::read(metrics_file);
+}
+
 void fit_or_load(FittedModels& models, envs::Env& env, const std::filesystem::path& checkpoint, MetricsLog& metrics,
-                 const std::filesystem::path& metrics_file, bool must_exist) {
+                 const std::filesystem::path& metrics_file, bool another_run) {
   if (std::filesystem::exists(checkpoint)) {
     models.checkpoint().load(checkpoint);
+    if (!another_run) restore_step_metrics(checkpoint, metrics, metrics_file);
     logger()->info("reusing the trained models in {}", checkpoint.string());
     return;
   }
-  if (must_exist) throw BadInput("trained models '" + checkpoint.string() + "' do not exist");
+  if (another_run) throw BadInput("trained models '" + checkpoint.string() + "' do not exist");
   const auto partial = checkpoint.string() + ".partial";
   models.fit(env, metrics, partial);
-  metrics.write(metrics_file);
-  models.checkpoint().save(checkpoint);
+  save_step(models.checkpoint(), checkpoint, metrics, metrics_file);
   std::filesystem::remove(partial);
 }
 

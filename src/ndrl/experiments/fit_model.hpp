@@ -167,11 +167,25 @@ class FittedModels {
   std::int64_t model_epochs_ = 0, gan_iterations_ = 0;
 };
 
-// Loads `models` from `checkpoint` when the file exists; otherwise fits them on `env`, adds
-// their training metrics to `metrics`, rewrites `metrics_file` and saves the checkpoint, so a
-// rerun resumes after every finished fit. With must_exist a missing checkpoint is BadInput.
+// Metrics across kills. Each step of a run that logs metrics (a fit, a SAC policy) ends with
+// save_step: it rewrites the metrics file, then saves the checkpoint that marks the step done
+// with the whole log in it. A rerun takes the log from the last checkpoint it reuses
+// (restore_step_metrics), never from the file: a step killed between the two writes left its
+// rows in the file, and logs them again when it runs again.
+void save_step(nn::Checkpoint step, const std::filesystem::path& file, const MetricsLog& metrics,
+               const std::filesystem::path& metrics_file);
+// `metrics` becomes the log saved in checkpoint `file`; a checkpoint of an older build holds
+// none, and then it becomes the metrics file's rows, as those builds resumed.
+void restore_step_metrics(const std::filesystem::path& file, MetricsLog& metrics,
+                          const std::filesystem::path& metrics_file);
+
+// Loads `models` from `checkpoint` when the file exists (and takes the metrics log saved in it);
+// otherwise fits them on `env`, adds their training metrics to `metrics` and saves both
+// (save_step), so a rerun resumes after every finished fit. With another_run, the checkpoint
+// belongs to another run directory (models reused from it): a missing one is BadInput, and the
+// metrics, that run's, are not taken.
 void fit_or_load(FittedModels& models, envs::Env& env, const std::filesystem::path& checkpoint, MetricsLog& metrics,
-                 const std::filesystem::path& metrics_file, bool must_exist = false);
+                 const std::filesystem::path& metrics_file, bool another_run = false);
 
 // Trains into `run_dir` (config.yaml, metrics.csv, log.txt, checkpoints/model.pt).
 void run_fit_model(const FitModelConfig& config, const std::filesystem::path& run_dir);

@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <cstring>
 #include <sstream>
 
 #include "ndrl/core/error.hpp"
@@ -27,6 +28,7 @@ void copy_state(torch::nn::Module& dst, const torch::nn::Module& src) {
 void Checkpoint::add(const std::string& name, torch::nn::Module& module) { modules_[name] = &module; }
 void Checkpoint::add(const std::string& name, torch::optim::Optimizer& optimizer) { optimizers_[name] = &optimizer; }
 void Checkpoint::add(const std::string& name, at::Tensor& tensor) { tensors_[name] = &tensor; }
+void Checkpoint::add_optional(const std::string& name, at::Tensor& tensor) { optional_tensors_[name] = &tensor; }
 
 std::string Checkpoint::to_bytes() const {
   torch::serialize::OutputArchive archive;
@@ -41,6 +43,8 @@ std::string Checkpoint::to_bytes() const {
     archive.write("optimizer." + name, sub);
   }
   for (const auto& [name, tensor] : tensors_) archive.write("tensor." + name, *tensor);
+  for (const auto& [name, tensor] : optional_tensors_)
+    if (tensor->defined()) archive.write("tensor." + name, *tensor);
   std::ostringstream out;
   archive.save_to(out);
   return out.str();
@@ -67,6 +71,10 @@ void Checkpoint::from_bytes(const std::string& bytes, const std::string& source)
       archive.read("tensor." + name, value);
       *tensor = value;
     }
+    for (const auto& [name, tensor] : optional_tensors_) {
+      at::Tensor value;
+      *tensor = archive.try_read("tensor." + name, value) ? value : at::Tensor();
+    }
   } catch (const c10::Error& e) {
     std::string what = e.what_without_backtrace();
     if (const auto nl = what.find('\n'); nl != std::string::npos) what.resize(nl);
@@ -77,5 +85,54 @@ void Checkpoint::from_bytes(const std::string& bytes, const std::string& source)
 void Checkpoint::save(const std::filesystem::path& path) const { write_file_atomic(path, to_bytes()); }
 
 void Checkpoint::load(const std::filesystem::path& path) { from_bytes(read_file(path), path.string()); }
+
+at::Tensor bytes_tensor(const std::string& text) {
+  auto t = torch::empty({static_cast<std::int64_t>(text.size())}, torch::kUInt8);
+  if (!text.empty()) std::memcpy(t.data_ptr<std::uint8_t>(), text.data(), text.size());
+  return t;
+}
+
+std::string tensor_bytes(const at::Tensor& bytes) {
+  const auto c = bytes.contiguous();
+  return {reinterpret_cast<const char*>(c.data_ptr<std::uint8_t>()), static_cast<std::size_t>(c.numel())};
+}
+
+MetricsTensors::MetricsTensors(const MetricsLog& log) {
+  std::vector<double> v;
+  std::string s;
+  for (const auto& r : log.rows()) {
+    v.push_back(static_cast<double>(r.step));
+    v.push_back(r.value);
+    s += r.phase + '\n' + r.metric + '\n';
+  }
+  values = torch::tensor(v, torch::kDouble);
+  names = bytes_tensor(s);
+}
+
+void MetricsTensors::add_to(Checkpoint& checkpoint, const std::string& prefix, bool optional) {
+  if (optional) {
+    checkpoint.add_optional(prefix + "values", values);
+    checkpoint.add_optional(prefix + "names", names);
+  } else {
+    checkpoint.add(prefix + "values", values);
+    checkpoint.add(prefix + "names", names);
+  }
+}
+
+MetricsLog MetricsTensors::log(const std::string& source) const {
+  MetricsLog log;
+  const auto v = values.contiguous();
+  const double* d = v.data_ptr<double>();
+  const std::string text = tensor_bytes(names);
+  std::size_t pos = 0;
+  for (std::int64_t i = 0; i + 1 < v.numel(); i += 2) {
+    const auto a = text.find('\n', pos);
+    const auto b = a == std::string::npos ? a : text.find('\n', a + 1);
+    if (b == std::string::npos) throw BadInput("checkpoint '" + source + "': its metrics are truncated");
+    log.add(static_cast<std::int64_t>(d[i]), text.substr(pos, a - pos), text.substr(a + 1, b - a - 1), d[i + 1]);
+    pos = b + 1;
+  }
+  return log;
+}
 
 }  // namespace ndrl::nn

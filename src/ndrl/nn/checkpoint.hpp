@@ -11,6 +11,8 @@
 #include <map>
 #include <string>
 
+#include "ndrl/core/metrics.hpp"
+
 namespace ndrl::nn {
 
 // Copies every parameter and buffer of `src` into the same-named one of `dst` (which must have
@@ -23,6 +25,8 @@ class Checkpoint {
   void add(const std::string& name, torch::nn::Module& module);
   void add(const std::string& name, torch::optim::Optimizer& optimizer);
   void add(const std::string& name, at::Tensor& tensor);
+  // A tensor that files of older builds lack: restored when the file has it, else left undefined.
+  void add_optional(const std::string& name, at::Tensor& tensor);
 
   void save(const std::filesystem::path& path) const;
   void load(const std::filesystem::path& path);
@@ -33,6 +37,26 @@ class Checkpoint {
   std::map<std::string, torch::nn::Module*> modules_;
   std::map<std::string, torch::optim::Optimizer*> optimizers_;
   std::map<std::string, at::Tensor*> tensors_;
+  std::map<std::string, at::Tensor*> optional_tensors_;
+};
+
+// Text as a uint8 tensor, and back.
+at::Tensor bytes_tensor(const std::string& text);
+std::string tensor_bytes(const at::Tensor& bytes);
+
+// A metrics log as two checkpoint tensors, "<prefix>values" ((step, value) pairs as exact
+// doubles) and "<prefix>names" (phase and metric, a line each), so that the log read back is
+// bit-identical to the one saved.
+struct MetricsTensors {
+  MetricsTensors() = default;
+  explicit MetricsTensors(const MetricsLog& log);
+  // Registers both, to save or to load (optional: a file may lack them).
+  void add_to(Checkpoint& checkpoint, const std::string& prefix, bool optional = false);
+  bool present() const { return values.defined(); }
+  // The log; BadInput naming `source` when the names run short.
+  MetricsLog log(const std::string& source) const;
+
+  at::Tensor values, names;
 };
 
 }  // namespace ndrl::nn
