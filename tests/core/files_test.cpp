@@ -1,7 +1,11 @@
 #include "ndrl/core/files.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <fstream>
+#include <vector>
 
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/run_dir.hpp"
@@ -24,6 +28,15 @@ class TempDir : public ::testing::Test {
 using AtomicWrite = TempDir;
 using RunDirTest = TempDir;
 
+// The pid of a process that has ended (a child, reaped).
+pid_t dead_pid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  EXPECT_GT(child, 0);
+  EXPECT_EQ(::waitpid(child, nullptr, 0), child);
+  return child;
+}
+
 TEST_F(AtomicWrite, ReplacesContentAndLeavesNoTemporaries) {
   const fs::path file = dir_ / "sub" / "metrics.csv";
   write_file_atomic(file, "a,b\n1,2\n");
@@ -32,6 +45,37 @@ TEST_F(AtomicWrite, ReplacesContentAndLeavesNoTemporaries) {
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(file.parent_path())) ++entries;
   EXPECT_EQ(entries, 1);
+}
+
+// A process killed inside a write leaves its "<file>.tmp-<pid>" behind. They go, at any depth,
+// when their writer is dead, or is this process (which writes one file at a time, so none of
+// its own is being written when a directory is reopened); those of other live processes, which
+// may be writing, stay, and so does every other file.
+TEST_F(AtomicWrite, StaleTemporariesOfDeadWritersAreRemoved) {
+  const std::string dead = std::to_string(dead_pid()), self = std::to_string(::getpid());
+  const std::string live = std::to_string(::getppid());
+  const std::vector<std::string> stale{"metrics.csv.tmp-" + dead, "checkpoints/models.pt.tmp-" + dead,
+                                       "checkpoints/cells/L1-ode.csv.tmp-" + dead, "config.yaml.tmp-" + self};
+  const std::vector<std::string> kept{"metrics.csv",    "checkpoints/models.pt", "eval.csv.tmp-" + live,
+                                      "notes.tmp-abc",  "notes.tmp-",            ".tmp-" + dead,
+                                      "a.tmp-" + dead + "x"};
+  for (const auto* names : {&stale, &kept})
+    for (const auto& name : *names) {
+      fs::create_directories((dir_ / name).parent_path());
+      std::ofstream(dir_ / name) << "x";
+    }
+  EXPECT_EQ(remove_stale_temporaries(dir_), stale.size());
+  for (const auto& name : stale) EXPECT_FALSE(fs::exists(dir_ / name)) << name;
+  for (const auto& name : kept) EXPECT_TRUE(fs::exists(dir_ / name)) << name;
+  EXPECT_EQ(remove_stale_temporaries(dir_ / "missing"), 0u);
+}
+
+TEST_F(RunDirTest, ReopeningRemovesStaleTemporaries) {
+  RunDir::open(dir_ / "run", "seed: 1\n");
+  const fs::path left = dir_ / "run" / "checkpoints" / ("models.pt.tmp-" + std::to_string(dead_pid()));
+  std::ofstream(left) << "x";
+  EXPECT_TRUE(RunDir::open(dir_ / "run", "seed: 1\n").resumed());
+  EXPECT_FALSE(fs::exists(left));
 }
 
 TEST_F(AtomicWrite, UnreadableFileIsBadInput) { EXPECT_THROW(read_file(dir_ / "missing"), BadInput); }

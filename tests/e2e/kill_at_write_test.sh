@@ -2,8 +2,8 @@
 # A kill inside every file write: for a tiny run of each experiment, NDRL_TEST_KILL_AT_WRITE=N
 # makes the run SIGKILL itself in its N-th atomic write (temporary file complete, not renamed),
 # for N = 1, 2, ... until a run has fewer writes than N and completes. The same command rerun
-# without it must end with the metrics and results of an uninterrupted run, byte for byte
-# (metrics.csv less its wall-clock rows).
+# without it must remove the temporary and end with the metrics and results of an uninterrupted
+# run, byte for byte (metrics.csv less its wall-clock rows).
 set -u
 ndrl="$1"; root="$2"
 tmp=$(mktemp -d)
@@ -15,12 +15,14 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 # metric that differs between two uninterrupted runs.
 untimed() { grep -v '^[0-9]*,time,' "$1"; }
 
-# A tiny run has under 20 writes; more means the run never ends.
+# The tiny runs below make 4 to 13 writes; one still killed at write 40 writes without end.
 max_writes=40
 
 # A fit-model run's result is its model, whose checkpoint bytes differ between two runs (LibTorch
 # writes a random serialization id): it is compared by the paths it samples.
-sample() { "$ndrl" --threads 1 sample --model "$1" --episodes 3 --horizon 6 --seed 2 --out "$1/samples.csv" >/dev/null 2>&1; }
+sample() {
+  "$ndrl" --threads 1 sample --model "$1" --episodes 3 --horizon 6 --seed 2 --out "$1/samples.csv" >/dev/null 2>&1
+}
 
 # check NAME "RESULT FILES" COMMAND...: COMMAND gets --out DIR appended.
 check() {
@@ -31,7 +33,7 @@ check() {
     fail "$name: the uninterrupted run failed:"; tail -5 "$ref.log"; return
   fi
   [ "$name" = fit-model ] && sample "$ref"
-  local n rc out f failed_before=$failures
+  local n rc out f left failed_before=$failures
   for ((n = 1; n <= max_writes; n++)); do
     out="$tmp/$name-$n"
     { NDRL_TEST_KILL_AT_WRITE=$n "$@" --out "$out" >"$out.killed.log" 2>&1; rc=$?; } 2>/dev/null  # no "Killed" notice
@@ -39,12 +41,16 @@ check() {
     if [ "$rc" -ne 137 ]; then
       fail "$name: the run to be killed at write $n exited $rc, want 137 (SIGKILL):"; tail -5 "$out.killed.log"; return
     fi
+    [ -n "$(find "$out" -name '*.tmp-*')" ] || fail "$name: the kill at write $n left no temporary file"
     if ! "$@" --out "$out" >"$out.log" 2>&1; then
       fail "$name: the rerun after a kill at write $n failed:"; tail -5 "$out.log"; continue
     fi
+    left=$(find "$out" -name '*.tmp-*')
+    [ -z "$left" ] || fail "$name: the rerun after a kill at write $n left $left"
     [ "$name" = fit-model ] && sample "$out"
     if ! cmp -s <(untimed "$ref/metrics.csv") <(untimed "$out/metrics.csv"); then
-      fail "$name: metrics.csv after a kill at write $n differs ($(wc -l <"$out/metrics.csv") lines, want $(wc -l <"$ref/metrics.csv"))"
+      fail "$name: metrics.csv after a kill at write $n differs" \
+        "($(wc -l <"$out/metrics.csv") lines, want $(wc -l <"$ref/metrics.csv"))"
     fi
     for f in $results; do
       cmp -s "$ref/$f" "$out/$f" || fail "$name: $f after a kill at write $n differs"

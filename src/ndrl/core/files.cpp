@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdlib>
@@ -31,6 +32,20 @@ void kill_here_if_asked() {
   static std::atomic<long> writes{0};
   if (target > 0 && ++writes == target) ::kill(::getpid(), SIGKILL);
 }
+
+// The writer's pid in the name of a write_file_atomic temporary, "<name>.tmp-<pid>"; 0 for any
+// other name.
+pid_t temporary_writer(const std::string& name) {
+  const auto at = name.rfind(".tmp-");
+  if (at == std::string::npos || at == 0) return 0;
+  const std::string digits = name.substr(at + 5);
+  const bool number = !digits.empty() && digits.size() <= 9 &&
+                      std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!number) return 0;
+  return static_cast<pid_t>(std::stol(digits));
+}
+
+bool process_alive(pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
 
 }  // namespace
 
@@ -61,6 +76,22 @@ void write_file_atomic(const fs::path& path, std::string_view content) {
     ::unlink(tmp.c_str());
     throw Error(ExitCode::failure, "cannot rename '" + tmp.string() + "' to '" + path.string() + "': " + reason);
   }
+}
+
+std::size_t remove_stale_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return 0;
+  std::vector<fs::path> stale;
+  const auto options = fs::directory_options::skip_permission_denied;
+  for (fs::recursive_directory_iterator it(dir, options, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code type_ec;
+    if (!it->is_regular_file(type_ec)) continue;
+    const pid_t writer = temporary_writer(it->path().filename().string());
+    if (writer > 0 && (writer == ::getpid() || !process_alive(writer))) stale.push_back(it->path());
+  }
+  std::size_t removed = 0;
+  for (const auto& file : stale) removed += fs::remove(file, ec) ? 1 : 0;
+  return removed;
 }
 
 std::string read_file(const fs::path& path) {

@@ -2,6 +2,7 @@
 // leaves either the old content or the new one, never a torn file.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -10,6 +11,13 @@ namespace ndrl {
 
 // Writes to "<path>.tmp-<pid>", flushes it to disk, then renames it over `path`.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
+
+// Removes the temporaries of write_file_atomic ("<name>.tmp-<pid>") under `dir`, at any depth,
+// that no write will finish: a process killed inside a write leaves its temporary for good. Those
+// of live processes stay (another run may be writing there), except this process's own: call it
+// when no write of this process is in progress. Returns how many it removed (0 when `dir` does
+// not exist).
+std::size_t remove_stale_temporaries(const std::filesystem::path& dir);
 
 // The whole file; BadInput naming the path if it cannot be read.
 std::string read_file(const std::filesystem::path& path);

@@ -25,6 +25,7 @@ bool same_run(const std::string& existing, const std::string& resolved, const Ru
 }  // namespace
 
 RunDir RunDir::open(const fs::path& path, const std::string& resolved_config_yaml, const Reresolve& reresolve) {
+  remove_stale_temporaries(path);  // a run killed in a write left them; nothing of this one is being written
   RunDir dir;
   dir.path_ = path;
   const fs::path config = path / "config.yaml";
