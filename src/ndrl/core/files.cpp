@@ -1,10 +1,13 @@
 #include "ndrl/core/files.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
-#include <climits>
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <climits>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -16,35 +19,34 @@
 namespace ndrl {
 namespace fs = std::filesystem;
 
-void write_file_atomic(const fs::path& path, std::string_view content) {
-  if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw Error(ExitCode::failure, "cannot write '" + tmp.string() + "': " + std::strerror(errno));
-  std::size_t written = 0;
-  while (written < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string reason = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw Error(ExitCode::failure, "cannot write '" + tmp.string() + "': " + reason);
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    ::unlink(tmp.c_str());
-    throw Error(ExitCode::failure, "cannot flush '" + tmp.string() + "': " + std::strerror(errno));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw Error(ExitCode::failure, "cannot rename '" + tmp.string() + "' to '" + path.string() + "': " + reason);
-  }
+namespace {
+
+// Test hook (tests/e2e/kill_at_write_test.sh): NDRL_TEST_KILL_AT_WRITE=N makes the process
+// SIGKILL itself in its N-th atomic write, once the temporary file is complete and before the
+// rename: the worst moment for a kill, aimed at each write of a run in turn. Unset, as always
+// outside tests, it does nothing.
+void kill_here_if_asked() {
+  static const long target = [] {
+    const char* n = std::getenv("NDRL_TEST_KILL_AT_WRITE");
+    return n ? std::strtol(n, nullptr, 10) : 0L;
+  }();
+  static std::atomic<long> writes{0};
+  if (target > 0 && ++writes == target) ::kill(::getpid(), SIGKILL);
 }
 
-namespace {
+// The writer's pid in the name of a write_file_atomic temporary, "<name>.tmp-<pid>"; 0 for any
+// other name.
+pid_t temporary_writer(const std::string& name) {
+  const auto at = name.rfind(".tmp-");
+  if (at == std::string::npos || at == 0) return 0;
+  const std::string digits = name.substr(at + 5);
+  const bool number = !digits.empty() && digits.size() <= 9 &&
+                      std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!number) return 0;
+  return static_cast<pid_t>(std::stol(digits));
+}
+
+bool process_alive(pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
 
 // Whether `dir` exists and takes new entries, or can be made: a directory is made and removed at
 // once in its nearest existing part, so a path under /proc, under a regular file, with a name
@@ -67,7 +69,37 @@ std::string probe_directory(const fs::path& dir) {
   return "";
 }
 
+
 }  // namespace
+
+void write_file_atomic(const fs::path& path, std::string_view content) {
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error(ExitCode::failure, "cannot write '" + tmp.string() + "': " + std::strerror(errno));
+  std::size_t written = 0;
+  while (written < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const std::string reason = std::strerror(errno);
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw Error(ExitCode::failure, "cannot write '" + tmp.string() + "': " + reason);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    ::unlink(tmp.c_str());
+    throw Error(ExitCode::failure, "cannot flush '" + tmp.string() + "': " + std::strerror(errno));
+  }
+  kill_here_if_asked();
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw Error(ExitCode::failure, "cannot rename '" + tmp.string() + "' to '" + path.string() + "': " + reason);
+  }
+}
 
 void require_writable_file(const std::string& flag, const fs::path& path) {
   const std::string allowed = "must be a file path that can be written";
@@ -90,6 +122,22 @@ void require_writable_dir(const std::string& flag, const fs::path& dir) {
                         " bytes; this one has " + std::to_string(dir.string().size()) + ")");
   const std::string reason = probe_directory(dir);
   if (!reason.empty()) throw_bad_value(flag, dir.string(), allowed + " (" + reason + ")");
+}
+
+std::size_t remove_stale_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return 0;
+  std::vector<fs::path> stale;
+  const auto options = fs::directory_options::skip_permission_denied;
+  for (fs::recursive_directory_iterator it(dir, options, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code type_ec;
+    if (!it->is_regular_file(type_ec)) continue;
+    const pid_t writer = temporary_writer(it->path().filename().string());
+    if (writer > 0 && (writer == ::getpid() || !process_alive(writer))) stale.push_back(it->path());
+  }
+  std::size_t removed = 0;
+  for (const auto& file : stale) removed += fs::remove(file, ec) ? 1 : 0;
+  return removed;
 }
 
 std::string read_file(const fs::path& path) {
