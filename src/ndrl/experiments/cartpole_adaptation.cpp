@@ -382,7 +382,12 @@ std::string source_run_model(const std::string& sources_from) {
   if (sources_from.empty()) return "ode";
   const auto file = std::filesystem::path(sources_from) / "config.yaml";
   if (!std::filesystem::is_regular_file(file)) return "ode";
-  const YAML::Node config = load_yaml_file(file);
+  YAML::Node config;
+  try {
+    config = load_yaml_file(file);
+  } catch (const BadInput& e) {
+    throw BadInput(std::string("sources_from: ") + e.what() + "; name a run directory that cartpole-adaptation wrote");
+  }
   const std::string model = config.IsMap() && config["model"] && config["model"].IsScalar()
                                 ? config["model"].Scalar()
                                 : "ode";

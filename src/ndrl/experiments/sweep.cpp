@@ -472,9 +472,11 @@ std::string foreign_entry(const fs::path& dir) {
 }  // namespace
 
 void check_sweep_cells(const std::vector<SweepCell>& cells) {
-  std::map<std::string, int> seen;  // label -> first cell
+  std::map<std::vector<std::string>, int> seen;  // config and overrides -> first cell
   for (const auto& cell : cells) {
-    const auto [it, fresh] = seen.emplace(cell.label(), cell.index);
+    std::vector<std::string> run = cell.assignments();
+    run.push_back(cell.config.string());
+    const auto [it, fresh] = seen.emplace(run, cell.index);
     if (!fresh)
       throw BadInput("sweep cells " + std::to_string(it->second) + " and " + std::to_string(cell.index) +
                      " are the same run (" + cell.label() + "); list each cell once");
