@@ -13,6 +13,7 @@
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/files.hpp"
+#include "ndrl/core/interrupt.hpp"
 #include "ndrl/core/log.hpp"
 #include "ndrl/core/torch_runtime.hpp"
 #include "ndrl/envs/registry.hpp"
@@ -261,6 +262,7 @@ int cmd_sweep(const SweepArgs& args, const std::string& log_level) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  install_interrupt_handlers();  // SIGINT, SIGTERM: one line, exit 130 / 143, never inside a file write
   CLI::App app{"ndrl: model-based RL with neural ODE and SDE transition models (Han et al., TMLR 2025)"};
   app.require_subcommand(1);
   std::string threads_setting = "auto";

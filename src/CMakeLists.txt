@@ -7,6 +7,7 @@ add_library(ndrl_core STATIC
   ndrl/core/csv.cpp
   ndrl/core/error.cpp
   ndrl/core/files.cpp
+  ndrl/core/interrupt.cpp
   ndrl/core/log.cpp
   ndrl/core/metrics.cpp
   ndrl/core/rng.cpp

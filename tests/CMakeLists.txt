@@ -49,6 +49,8 @@ set_tests_properties(e2e.mujoco_planning PROPERTIES LABELS "e2e")
 add_test(NAME e2e.kill_at_write
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/kill_at_write_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
 set_tests_properties(e2e.kill_at_write PROPERTIES LABELS "e2e")
+add_test(NAME e2e.interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/interrupt_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
+set_tests_properties(e2e.interrupt PROPERTIES LABELS "e2e")
 add_test(NAME e2e.sweep_local COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/sweep_local_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
 set_tests_properties(e2e.sweep_local PROPERTIES LABELS "e2e")
 # Starts a single-node Slurm cluster on localhost (root, slurm-wlm and munge); exit 77 = skipped.

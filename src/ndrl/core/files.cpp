@@ -14,23 +14,28 @@
 #include <vector>
 
 #include "ndrl/core/error.hpp"
+#include "ndrl/core/interrupt.hpp"
 
 namespace ndrl {
 namespace fs = std::filesystem;
 
 namespace {
 
-// Test hook (tests/e2e/kill_at_write_test.sh): NDRL_TEST_KILL_AT_WRITE=N makes the process
-// SIGKILL itself in its N-th atomic write, once the temporary file is complete and before the
-// rename: the worst moment for a kill, aimed at each write of a run in turn. Unset, as always
-// outside tests, it does nothing.
+long number_in_env(const char* name, long otherwise) {
+  const char* text = std::getenv(name);
+  return text ? std::strtol(text, nullptr, 10) : otherwise;
+}
+
+// Test hook (tests/e2e/kill_at_write_test.sh, interrupt_test.sh): NDRL_TEST_KILL_AT_WRITE=N
+// makes the process raise a signal in its N-th atomic write, once the temporary file is complete
+// and before the rename. SIGKILL by default, the worst moment for a kill, aimed at each write of a
+// run in turn; NDRL_TEST_KILL_SIGNAL=15 (or 2) raises SIGTERM (SIGINT), which must wait for the
+// rename. Unset, as always outside tests, it does nothing.
 void kill_here_if_asked() {
-  static const long target = [] {
-    const char* n = std::getenv("NDRL_TEST_KILL_AT_WRITE");
-    return n ? std::strtol(n, nullptr, 10) : 0L;
-  }();
+  static const long target = number_in_env("NDRL_TEST_KILL_AT_WRITE", 0);
+  static const int signal = static_cast<int>(number_in_env("NDRL_TEST_KILL_SIGNAL", SIGKILL));
   static std::atomic<long> writes{0};
-  if (target > 0 && ++writes == target) ::kill(::getpid(), SIGKILL);
+  if (target > 0 && ++writes == target) ::raise(signal);  // to this thread, which is inside the write
 }
 
 // The writer's pid in the name of a write_file_atomic temporary, "<name>.tmp-<pid>"; 0 for any
@@ -51,6 +56,9 @@ bool process_alive(pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
 
 void write_file_atomic(const fs::path& path, std::string_view content) {
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  // A SIGINT or SIGTERM from here on ends the process after the rename, not between a complete
+  // temporary and its rename (which would leave the temporary and lose the write).
+  const AtomicWriteGuard no_interrupt_inside;
   const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw Error(ExitCode::failure, "cannot write '" + tmp.string() + "': " + std::strerror(errno));

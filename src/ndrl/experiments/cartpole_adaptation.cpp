@@ -12,6 +12,7 @@
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/csv.hpp"
 #include "ndrl/core/files.hpp"
+#include "ndrl/core/interrupt.hpp"
 #include "ndrl/core/log.hpp"
 #include "ndrl/core/metrics.hpp"
 #include "ndrl/core/run_dir.hpp"
@@ -431,6 +432,7 @@ CartpoleAdaptationConfig resolve_cartpole_adaptation_config(const YAML::Node& ya
 void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::filesystem::path& out) {
   c.validate();
   const RunDir dir = RunDir::open(out, resolved_yaml_text(c), config_reresolver("cartpole-adaptation"));
+  const Activity in_run(out.string());  // for the message of an interrupt
   log_to_file(dir.file("log.txt"));
   auto log = logger();
   log->info("cartpole-adaptation ({}) from {} to {} at {} pole lengths (seed {}) into {}", c.setting, c.fit.env,
@@ -466,6 +468,7 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
     log->info("reusing the source policy in {}", policy_file.string());
   } else {
     if (reuse) throw BadInput("source policy '" + policy_file.string() + "' does not exist");
+    const Activity training("source policy");
     auto train_env = envs::make_env(c.fit.env, c.fit.env_options, stream(c.fit.seed, "source.sac.env"));
     auto eval_env = envs::make_env(c.fit.env, c.fit.env_options, stream(c.fit.seed, "source.sac.eval"));
     auto loop = c.source_loop;
@@ -503,6 +506,7 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
     for (const auto& policy : c.policies) {
       const auto result = cell_file(L, policy, ".csv");
       if (!std::filesystem::exists(result)) {
+        const Activity in_cell("cell L=" + length_tag(L) + "/" + policy);
         MetricsLog m;
         const std::string row = adaptation.run_cell(L, policy, m);
         m.write(cell_file(L, policy, ".metrics.csv"));
@@ -518,6 +522,7 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
   if (c.data_efficiency.enabled && needs_models) {
     const auto result = cells_dir / "data-efficiency.csv";
     if (!std::filesystem::exists(result)) {
+      const Activity measuring("data efficiency");
       MetricsLog m;
       const std::string rows = adaptation.data_efficiency(m);
       m.write(cells_dir / "data-efficiency.metrics.csv");

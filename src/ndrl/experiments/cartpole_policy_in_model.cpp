@@ -7,6 +7,7 @@
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/csv.hpp"
 #include "ndrl/core/files.hpp"
+#include "ndrl/core/interrupt.hpp"
 #include "ndrl/core/log.hpp"
 #include "ndrl/core/metrics.hpp"
 #include "ndrl/core/run_dir.hpp"
@@ -41,6 +42,7 @@ CartpolePolicyInModelConfig resolve_cartpole_policy_in_model_config(const YAML::
 void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const std::filesystem::path& out) {
   c.validate();
   const RunDir dir = RunDir::open(out, resolved_yaml_text(c), config_reresolver("cartpole-policy-in-model"));
+  const Activity in_run(out.string());  // for the message of an interrupt
   log_to_file(dir.file("log.txt"));
   auto log = logger();
   log->info("cartpole-policy-in-model on {} (seed {}) into {}", c.fit.env, c.fit.seed, out.string());
@@ -75,6 +77,7 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
       log->info("policy {}: reusing the finished result in {}", policy, result_file.string());
       restore_step_metrics(agent_file, metrics, dir.file("metrics.csv"));
     } else {
+      const Activity training("SAC policy " + policy);
       const std::uint64_t policy_seed = Rng::derive(seed, "policy." + policy).next_u64();
       std::unique_ptr<envs::Env> train_env;
       auto real_for_resets = envs::make_env(c.fit.env, c.fit.env_options, policy_seed);

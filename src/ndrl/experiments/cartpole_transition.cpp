@@ -5,6 +5,7 @@
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/csv.hpp"
 #include "ndrl/core/files.hpp"
+#include "ndrl/core/interrupt.hpp"
 #include "ndrl/core/log.hpp"
 #include "ndrl/core/metrics.hpp"
 #include "ndrl/core/run_dir.hpp"
@@ -41,6 +42,7 @@ CartpoleTransitionConfig resolve_cartpole_transition_config(const YAML::Node& ya
 void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::filesystem::path& out) {
   c.validate();
   const RunDir dir = RunDir::open(out, resolved_yaml_text(c), config_reresolver("cartpole-transition"));
+  const Activity in_run(out.string());  // for the message of an interrupt
   log_to_file(dir.file("log.txt"));
   auto log = logger();
   log->info("cartpole-transition on {} (seed {}) into {}", c.fit.env, c.fit.seed, out.string());

@@ -5,6 +5,7 @@
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/csv.hpp"
 #include "ndrl/core/files.hpp"
+#include "ndrl/core/interrupt.hpp"
 #include "ndrl/core/log.hpp"
 #include "ndrl/core/metrics.hpp"
 #include "ndrl/core/run_dir.hpp"
@@ -319,6 +320,7 @@ void fit_or_load(FittedModels& models, envs::Env& env, const std::filesystem::pa
     return;
   }
   if (another_run) throw BadInput("trained models '" + checkpoint.string() + "' do not exist");
+  const Activity fitting("fitting " + checkpoint.filename().string());
   const auto partial = checkpoint.string() + ".partial";
   models.fit(env, metrics, partial);
   save_step(models.checkpoint(), checkpoint, metrics, metrics_file);
@@ -328,6 +330,7 @@ void fit_or_load(FittedModels& models, envs::Env& env, const std::filesystem::pa
 void run_fit_model(const FitModelConfig& c, const std::filesystem::path& out) {
   c.validate();
   const RunDir dir = RunDir::open(out, resolved_yaml_text(c), config_reresolver("fit-model"));
+  const Activity in_run(out.string());  // for the message of an interrupt
   log_to_file(dir.file("log.txt"));
   logger()->info("fit-model: {} model on {} ({} protocol), seed {}, run directory {}", c.model, c.env, c.protocol,
                  c.seed, out.string());

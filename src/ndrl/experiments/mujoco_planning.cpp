@@ -11,6 +11,7 @@
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/csv.hpp"
 #include "ndrl/core/files.hpp"
+#include "ndrl/core/interrupt.hpp"
 #include "ndrl/core/log.hpp"
 #include "ndrl/core/metrics.hpp"
 #include "ndrl/core/run_dir.hpp"
@@ -120,10 +121,12 @@ class PlanningRun {
   void run() {
     auto log = logger();
     if (!load()) {
+      const Activity warming("warm-up");
       if (mbpo()) explore(); else warm_up();
       save();
     }
     for (int i = progress_.epochs_done; i < c_.epochs; ++i) {
+      const Activity in_epoch("epoch " + std::to_string(i + 1) + " of " + std::to_string(c_.epochs));
       const auto start = std::chrono::steady_clock::now();
       auto gen = nn::make_generator(stream(seed_, "epoch." + std::to_string(i) + ".torch"));
       Rng rng = Rng::derive(seed_, "epoch." + std::to_string(i));
@@ -486,6 +489,7 @@ class PlanningRun {
 void run_mujoco_planning(const MujocoPlanningConfig& c, const std::filesystem::path& out) {
   c.validate();
   const RunDir dir = RunDir::open(out, resolved_yaml_text(c), config_reresolver("mujoco-planning"));
+  const Activity in_run(out.string());  // for the message of an interrupt
   log_to_file(dir.file("log.txt"));
   if (c.threads != "auto") configure_runtime(resolve_threads(c.threads));
   logger()->info("mujoco-planning: {} on {} (seed {}, {} epochs of {} steps) into {}", c.method, c.fit.env, c.fit.seed,
