@@ -8,6 +8,7 @@ add_library(ndrl_core STATIC
   ndrl/core/error.cpp
   ndrl/core/files.cpp
   ndrl/core/gemm.cpp
+  ndrl/core/interrupt.cpp
   ndrl/core/log.cpp
   ndrl/core/metrics.cpp
   ndrl/core/process.cpp
