@@ -53,10 +53,10 @@ for sig in TERM INT; do
   interrupted "SIG$sig" "$rc" "$([ "$sig" = TERM ] && echo 143 || echo 130)" "$out"
 done
 
-# A SIGTERM inside a write (the test hook, at write 3: checkpoints/models.pt, the first fit's):
+# A SIGTERM inside a write (the test hook, at the write of checkpoints/models.pt, the first fit's):
 # the write is finished before the process ends, so the rerun reuses the fit.
 out="$tmp/in-write"
-NDRL_TEST_KILL_AT_WRITE=3 NDRL_TEST_KILL_SIGNAL=15 "${quiet_run[@]}" --out "$out" >"$out.stdout" 2>"$out.stderr"
+NDRL_TEST_KILL_AT_WRITE_OF=models.pt NDRL_TEST_KILL_SIGNAL=15 "${quiet_run[@]}" --out "$out" >"$out.stdout" 2>"$out.stderr"
 rc=$?
 [ -s "$out/checkpoints/models.pt" ] || fail "SIGTERM in a write: the write was not finished"
 interrupted "SIGTERM in a write" "$rc" 143 "$out"

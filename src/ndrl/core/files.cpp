@@ -31,12 +31,16 @@ long number_in_env(const char* name, long otherwise) {
 // makes the process raise a signal in its N-th atomic write, once the temporary file is complete
 // and before the rename. SIGKILL by default, the worst moment for a kill, aimed at each write of a
 // run in turn; NDRL_TEST_KILL_SIGNAL=15 (or 2) raises SIGTERM (SIGINT), which must wait for the
-// rename. Unset, as always outside tests, it does nothing.
-void kill_here_if_asked() {
+// rename. NDRL_TEST_KILL_AT_WRITE_OF=NAME aims at the first write of a file named NAME instead,
+// wherever it falls in the run. Unset, as always outside tests, it does nothing.
+void kill_here_if_asked(const fs::path& path) {
   static const long target = number_in_env("NDRL_TEST_KILL_AT_WRITE", 0);
+  static const char* name = std::getenv("NDRL_TEST_KILL_AT_WRITE_OF");
   static const int signal = static_cast<int>(number_in_env("NDRL_TEST_KILL_SIGNAL", SIGKILL));
   static std::atomic<long> writes{0};
-  if (target > 0 && ++writes == target) ::raise(signal);  // to this thread, which is inside the write
+  const long n = ++writes;
+  // To this thread, which is inside the write.
+  if ((target > 0 && n == target) || (name && *name && path.filename() == name)) ::raise(signal);
 }
 
 // The writer's pid in the name of a write_file_atomic temporary, "<name>.tmp-<pid>"; 0 for any
@@ -101,7 +105,7 @@ void write_file_atomic(const fs::path& path, std::string_view content) {
     ::unlink(tmp.c_str());
     throw Error(ExitCode::failure, "cannot flush '" + tmp.string() + "': " + std::strerror(errno));
   }
-  kill_here_if_asked();
+  kill_here_if_asked(path);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string reason = std::strerror(errno);
     ::unlink(tmp.c_str());
