@@ -154,7 +154,7 @@ int cmd_doctor(int threads) {
                 threads);
   } else {
     std::printf("  GEMM 1700x256x256    OpenBLAS %.1f GFLOP/s (f32, %d thread(s))\n", openblas, threads);
-    if (__builtin_cpu_supports("avx512f"))
+    if (gemm.cpu_avx512)
       std::printf("\nWARNING: this CPU has AVX-512 but products run on OpenBLAS (%s): about half the rate.\n",
                   gemm.reason.c_str());
   }

@@ -61,9 +61,9 @@ Runtime load_runtime() {
   const char* choice = std::getenv("NDRL_GEMM");
   const std::string wanted = choice && *choice ? choice : "auto";
   auto use_onednn = [&](const std::string& reason) {
-    rt.info = {Backend::onednn, onednn_name + (avx512 ? " (AVX-512 kernels)" : ""), reason};
+    rt.info = {Backend::onednn, onednn_name + (avx512 ? " (AVX-512 kernels)" : ""), reason, avx512};
   };
-  auto use_openblas = [&](const std::string& reason) { rt.info = {Backend::openblas, "OpenBLAS", reason}; };
+  auto use_openblas = [&](const std::string& reason) { rt.info = {Backend::openblas, "OpenBLAS", reason, avx512}; };
   if (wanted == "openblas") {
     use_openblas("NDRL_GEMM=openblas");
   } else if (wanted == "onednn") {
@@ -116,7 +116,12 @@ double measure_gflops(Backend which, int m, int k, int n, double seconds) {
       c(static_cast<std::size_t>(m) * n);
   for (std::size_t i = 0; i < a.size(); ++i) a[i] = static_cast<float>((i * 7919) % 1000) / 1000.0f - 0.5f;
   for (std::size_t i = 0; i < b.size(); ++i) b[i] = static_cast<float>((i * 104729) % 1000) / 1000.0f - 0.5f;
-  auto once = [&] { sgemm_with(which, 'N', 'N', n, m, k, 1.0f, b.data(), n, a.data(), k, 0.0f, c.data(), n); };
+  const double rate = calls_per_second(
+      [&] { sgemm_with(which, 'N', 'N', n, m, k, 1.0f, b.data(), n, a.data(), k, 0.0f, c.data(), n); }, seconds);
+  return 2.0 * m * k * static_cast<double>(n) * rate / 1e9;
+}
+
+double calls_per_second(const std::function<void()>& once, double seconds) {
   once();
   const auto start = std::chrono::steady_clock::now();
   long reps = 0;
@@ -126,7 +131,7 @@ double measure_gflops(Backend which, int m, int k, int n, double seconds) {
     ++reps;
     elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   } while (elapsed < seconds);
-  return 2.0 * m * k * static_cast<double>(n) * static_cast<double>(reps) / elapsed / 1e9;
+  return static_cast<double>(reps) / elapsed;
 }
 
 }  // namespace ndrl::gemm
@@ -136,10 +141,9 @@ double measure_gflops(Backend which, int m, int k, int n, double seconds) {
 extern "C" void sgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
                        const float* alpha, const float* a, const int* lda, const float* b, const int* ldb,
                        const float* beta, float* c, const int* ldc) {
-  using namespace ndrl::gemm;
   ndrl::gemm::g_calls.fetch_add(1, std::memory_order_relaxed);
   try {
-    sgemm_with(backend().backend, *transa, *transb, *m, *n, *k, *alpha, a, *lda, b, *ldb, *beta, c, *ldc);
+    ndrl::gemm::sgemm_with(ndrl::gemm::backend().backend, *transa, *transb, *m, *n, *k, *alpha, a, *lda, b, *ldb, *beta, c, *ldc);
   } catch (const ndrl::Error& e) {
     std::fprintf(stderr, "ndrl: %s\n", e.what());
     std::_Exit(static_cast<int>(e.code()));

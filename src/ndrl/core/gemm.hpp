@@ -1,7 +1,7 @@
 // The float32 GEMM backend of the whole process.
 //
-// LibTorch's float matrix products (training and inference, every nn::Linear and matmul) end in
-// the Fortran `sgemm_` of libblas.so.3, which here is OpenBLAS forced to its AVX2 (Haswell)
+// LibTorch's float matrix products that go to BLAS (mm, addmm, the linear layers, in training
+// and inference) end in the Fortran `sgemm_` of libblas.so.3, which here is OpenBLAS forced to its AVX2 (Haswell)
 // kernels: about 100 GFLOP/s a core, half of what this CPU reaches with AVX-512 (design.md §1).
 // ndrl defines `sgemm_` itself (gemm.cpp). The dynamic linker binds LibTorch's calls to the
 // executable's definition first, and it forwards each product to oneDNN's `dnnl_sgemm` (its
@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace ndrl::gemm {
@@ -22,6 +23,7 @@ struct BackendInfo {
   Backend backend = Backend::openblas;
   std::string name;    // "oneDNN 2.6.3 (AVX-512 kernels)" or "OpenBLAS"
   std::string reason;  // why this one (the CPU, the variable, a missing library)
+  bool cpu_avx512 = false;  // whether this CPU has AVX-512 (oneDNN's fast kernels)
 };
 
 // The backend every product of this process uses (chosen once, at the first call).
@@ -35,7 +37,11 @@ void sgemm_with(Backend backend, char transa, char transb, int m, int n, int k, 
 // Products the interposed sgemm_ has served: proves LibTorch's calls reach it.
 std::uint64_t interposed_calls();
 
-// Single-thread rate (GFLOP/s) of an m x k by k x n product on `backend`, timed for `seconds`.
+// Rate (GFLOP/s) of an m x k by k x n product on `backend`, timed for `seconds`.
 double measure_gflops(Backend backend, int m, int k, int n, double seconds);
+
+// Calls of `once` per second, after one warm-up call, timed for at least `seconds` (the
+// doctor's rates).
+double calls_per_second(const std::function<void()>& once, double seconds);
 
 }  // namespace ndrl::gemm

@@ -6,7 +6,6 @@
 #include <torch/torch.h>
 #include <torch/version.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 
@@ -70,16 +69,7 @@ double measure_matmul_gflops(int n, double seconds) {
   const auto a = torch::randn({n, n});
   const auto b = torch::randn({n, n});
   auto c = torch::empty({n, n});
-  torch::mm_out(c, a, b);  // warm-up
-  const auto start = std::chrono::steady_clock::now();
-  long reps = 0;
-  double elapsed = 0.0;
-  do {
-    torch::mm_out(c, a, b);
-    ++reps;
-    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  } while (elapsed < seconds);
-  return 2.0 * n * n * static_cast<double>(n) * static_cast<double>(reps) / elapsed / 1e9;
+  return 2.0 * n * n * static_cast<double>(n) * gemm::calls_per_second([&] { torch::mm_out(c, a, b); }, seconds) / 1e9;
 }
 
 std::string torch_version() { return TORCH_VERSION; }
