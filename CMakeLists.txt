@@ -38,6 +38,9 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
+# oneDNN (Debian's libdnnl-dev, the same library LibTorch links): the fused inference layers.
+find_path(DNNL_INCLUDE_DIR dnnl.hpp REQUIRED)
+find_library(DNNL_LIBRARY dnnl REQUIRED)
 
 set(NDRL_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 

@@ -26,6 +26,7 @@
 #include "ndrl/experiments/registry.hpp"
 #include "ndrl/experiments/sweep.hpp"
 #include "ndrl/experiments/sweep_aggregate.hpp"
+#include "ndrl/nn/fused.hpp"
 
 namespace {
 
@@ -130,10 +131,16 @@ int cmd_doctor(int threads) {
     return std::string(v ? v : "<unset>");
   };
   std::printf("ndrl doctor\n");
-  std::printf("  LibTorch             %s (CPU kernels: %s)\n", torch_version().c_str(), torch_cpu_capability().c_str());
+  std::printf("  LibTorch             %s (CPU kernels: %s; ATEN_CPU_CAPABILITY=%s%s)\n", torch_version().c_str(),
+              torch_cpu_capability().c_str(), env_or("ATEN_CPU_CAPABILITY").c_str(),
+              cpu_capability_set_by_ndrl() ? ", set by ndrl" : "");
   std::printf("  MuJoCo               %s\n", mj_versionString());
   const auto& gemm = gemm::backend();
   std::printf("  GEMM backend         %s (%s; NDRL_GEMM=auto|onednn|openblas)\n", gemm.name.c_str(), gemm.reason.c_str());
+  std::printf("  Fused layers         %s (no-grad MLPs as oneDNN matmuls with bias and activation; NDRL_FUSED=0 turns off)\n",
+              nn::fused_inference_enabled() ? "on" : "off");
+  std::printf("  bf16 products        %s (planning.precision: bf16)\n",
+              nn::cpu_runs_bf16() ? "native (AVX512_BF16)" : "not native: bf16 is refused");
   std::printf("  BLAS                 %s\n", blas.vendor.c_str());
   std::printf("  BLAS library         %s\n", blas.library.c_str());
   if (!blas.openblas_config.empty()) {

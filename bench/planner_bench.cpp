@@ -4,12 +4,15 @@
 // locate its time.
 //
 // Counters: ms_per_call; GFLOP_per_s over the plan's matrix products; roofline_ratio = (time of the same
-// matrix products in isolation, roofline.hpp) / (measured time). Per plan the products are
+// matrix products in isolation, roofline.hpp: oneDNN packed float32, or bf16 for bf16 plans) /
+// (measured time). The hopper N-SDE and L-SDE plans also run in bf16 (planning.precision) and on
+// two threads; those on two threads are timed in wall time against half the one-thread bound. Per plan the products are
 // H + 1 actor passes (S -> 256 -> 256 -> two A heads), H model steps (see model_products) and
 // one twin-critic pass ((S + A) -> 256 -> 256 -> 1, twice).
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
+#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
@@ -24,6 +27,7 @@
 #include "ndrl/dynamics/neural_ode.hpp"
 #include "ndrl/dynamics/neural_sde.hpp"
 #include "ndrl/envs/registry.hpp"
+#include "ndrl/nn/fused.hpp"
 #include "ndrl/nn/init.hpp"
 #include "roofline.hpp"
 
@@ -90,13 +94,14 @@ double flops(const Products& products) {
 
 // Each shape is timed once per process: benchmark runs a function several times while it sizes
 // the iteration count.
-double roofline_s(const Products& products) {
-  static std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t>, double> seconds;
+double roofline_s(const Products& products, nn::Precision precision) {
+  static std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t, nn::Precision>, double> seconds;
   double s = 0;
   for (const auto& p : products) {
-    const auto shape = std::make_tuple(p.m, p.k, p.n);
+    const auto shape = std::make_tuple(p.m, p.k, p.n, precision);
     auto it = seconds.find(shape);
-    if (it == seconds.end()) it = seconds.emplace(shape, bench::matmul_seconds(p.m, p.k, p.n)).first;
+    if (it == seconds.end())
+      it = seconds.emplace(shape, bench::matmul_seconds(p.m, p.k, p.n, 0.05, precision)).first;
     s += p.count * it->second;
   }
   return s;
@@ -104,11 +109,16 @@ double roofline_s(const Products& products) {
 
 // Counters from the CPU time of the timed loop (the CPU column; the roofline is CPU time too), as
 // plain numbers rather than rates.
-void set_counters(benchmark::State& state, const Products& products, double elapsed_s) {
+void set_counters(benchmark::State& state, const Products& products, double elapsed_s,
+                  nn::Precision precision = nn::Precision::f32, int threads = 1) {
   const double per_call_s = elapsed_s / static_cast<double>(state.iterations());
   state.counters["ms_per_call"] = 1e3 * per_call_s;
   state.counters["GFLOP_per_s"] = 1e-9 * flops(products) / per_call_s;
-  state.counters["roofline_ratio"] = roofline_s(products) / per_call_s;
+  state.counters["roofline_ratio"] = roofline_s(products, precision) / threads / per_call_s;
+}
+
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 
@@ -121,7 +131,8 @@ struct Setup {
   dynamics::ModelState start;
   at::Generator gen = nn::make_generator(1);
 
-  Setup(const std::string& env, const std::string& kind) : spec(envs::make_env(env, 0)->spec()) {
+  Setup(const std::string& env, const std::string& kind, nn::Precision precision = nn::Precision::f32)
+      : spec(envs::make_env(env, 0)->spec()) {
     const dynamics::ModelDims dims{spec.obs_dim, spec.act_dim, spec.dt_s};
     auto init_gen = nn::make_generator(2);
     if (kind == "ode" || kind == "sde") {
@@ -143,24 +154,30 @@ struct Setup {
     agents::MpcConfig config;
     config.population = static_cast<int>(kPopulation);
     config.horizon = static_cast<int>(kHorizon);
+    config.precision = nn::precision_name(precision);
     planner = std::make_unique<agents::MpcPlanner>(config, spec);
     start = model->init(at::normal(0.0, 1.0, {1, spec.obs_dim}, init_gen), init_gen);
   }
 };
 
-void Plan(benchmark::State& state, const std::string& env, const std::string& kind) {
+void Plan(benchmark::State& state, const std::string& env, const std::string& kind,
+          nn::Precision precision = nn::Precision::f32, int threads = 1) {
   configure_runtime(1);
-  Setup s(env, kind);
+  Setup s(env, kind, precision);
   const auto stats = s.model->standardizer();
-  const double start = bench::cpu_seconds();
+  s.planner->plan(*s.model, s.start, *s.agent, stats, s.gen);  // packs the weights, once
+  configure_runtime(threads);
+  auto clock = threads == 1 ? &bench::cpu_seconds : &wall_seconds;
+  const double start = clock();
   for (auto _ : state)
     benchmark::DoNotOptimize(s.planner->plan(*s.model, s.start, *s.agent, stats, s.gen).best_value);
-  const double elapsed_s = bench::cpu_seconds() - start;
+  const double elapsed_s = clock() - start;
+  configure_runtime(1);
   const std::int64_t S = s.spec.obs_dim, A = s.spec.act_dim;
   set_counters(state,
                joined({actor_products(S, A, kHorizon + 1), scaled(model_products(kind, S, A), kHorizon),
                        critic_products(S, A)}),
-               elapsed_s);
+               elapsed_s, precision, threads);
 }
 
 // The plan's parts on K rows, each as often as one plan runs it, under the plan's inference mode.
@@ -201,6 +218,15 @@ void register_all() {
       benchmark::RegisterBenchmark(("BM_Plan/" + label + "/" + kind).c_str(),
                                    [env = env, kind](benchmark::State& st) { Plan(st, env, kind); })
           ->Unit(benchmark::kMillisecond);
+  for (const std::string kind : {"sde", "lsde"}) {
+    if (nn::cpu_runs_bf16() && nn::fused_inference_enabled())
+      benchmark::RegisterBenchmark(("BM_Plan/hopper/" + kind + "/bf16").c_str(), [kind](benchmark::State& st) {
+        Plan(st, "hopper-gauss-wind", kind, nn::Precision::bf16);
+      })->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_Plan/hopper/" + kind + "/threads:2").c_str(), [kind](benchmark::State& st) {
+      Plan(st, "hopper-gauss-wind", kind, nn::Precision::f32, 2);
+    })->Unit(benchmark::kMillisecond)->UseRealTime();
+  }
   for (const auto& [label, env] : envs) {
     benchmark::RegisterBenchmark(("BM_PlanPart/" + label + "/actor").c_str(),
                                  [env = env](benchmark::State& st) { Part(st, env, "ode", "actor"); })

@@ -1,10 +1,15 @@
-// The machine's own matrix-product roofline for given shapes: what the same matrix products
-// cost through LibTorch in isolation. Benchmarks report roofline_time / their_time.
+// The machine's own matrix-product roofline for given shapes: what the same matrix products cost
+// in isolation at the best rate this CPU reaches, one oneDNN matmul primitive each with its
+// weights packed (nn::packed_matmul_seconds: AVX-512 float32, or bf16 with float32
+// accumulation). Benchmarks report roofline_time / their_time. (OpenBLAS's forced Haswell
+// kernels reach about half the float32 rate and are not the yardstick: design.md §1.)
 #pragma once
 
 #include <torch/torch.h>
 
 #include <ctime>
+
+#include "ndrl/nn/fused.hpp"
 
 #include <vector>
 
@@ -19,21 +24,10 @@ inline double cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// CPU seconds per [m, k] x [k, n] float32 product, timed over ~`budget_s`.
-inline double matmul_seconds(std::int64_t m, std::int64_t k, std::int64_t n, double budget_s = 0.05) {
-  torch::NoGradGuard no_grad;
-  const auto a = torch::randn({m, k}), b = torch::randn({k, n});
-  auto c = torch::empty({m, n});
-  torch::mm_out(c, a, b);
-  long reps = 0;
-  const double start = cpu_seconds();
-  double elapsed = 0;
-  do {
-    torch::mm_out(c, a, b);
-    ++reps;
-    elapsed = cpu_seconds() - start;
-  } while (elapsed < budget_s);
-  return elapsed / static_cast<double>(reps);
+// CPU seconds per [m, k] x [k, n] product at `precision`, timed over ~`budget_s`.
+inline double matmul_seconds(std::int64_t m, std::int64_t k, std::int64_t n, double budget_s = 0.05,
+                             nn::Precision precision = nn::Precision::f32) {
+  return nn::packed_matmul_seconds(m, k, n, precision, &cpu_seconds, budget_s);
 }
 
 // Roofline of a forward pass of an MLP with the given layer widths [in, h1, ..., out] on

@@ -35,6 +35,7 @@ add_library(ndrl_torch STATIC
   ndrl/core/torch_runtime.cpp
   ndrl/envs/task_fns.cpp
   ${NDRL_TORCH_SOURCES})
-target_link_libraries(ndrl_torch PUBLIC ndrl_envs ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
+target_link_libraries(ndrl_torch PUBLIC ndrl_envs ${TORCH_LIBRARIES} ${DNNL_LIBRARY} ${CMAKE_DL_LIBS})
+target_include_directories(ndrl_torch PRIVATE ${DNNL_INCLUDE_DIR})
 target_compile_options(ndrl_torch PRIVATE ${NDRL_WARNINGS})
 target_precompile_headers(ndrl_torch PRIVATE <torch/torch.h>)

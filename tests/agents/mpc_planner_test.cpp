@@ -21,6 +21,7 @@
 #include "ndrl/dynamics/neural_ode.hpp"
 #include "ndrl/dynamics/neural_sde.hpp"
 #include "ndrl/envs/registry.hpp"
+#include "ndrl/nn/fused.hpp"
 #include "ndrl/nn/init.hpp"
 
 namespace ndrl::agents {
@@ -290,6 +291,47 @@ TEST(MpcPlanner, PlansWithEveryModelKind) {
   }
 }
 
+// bf16 plans (nn/fused.hpp) on the real N-SDE: compare_f32 runs an f32 plan on the same draws
+// beside it and leaves the executed bf16 plan, and the generator's stream after it, untouched.
+TEST(MpcPlanner, Bf16ComparisonSeesTheSameDrawsAndChangesNothingExecuted) {
+  if (!nn::cpu_runs_bf16() || !nn::fused_inference_enabled()) GTEST_SKIP() << "no native bf16 here";
+  const auto& spec = hopper_spec();
+  auto init_gen = nn::make_generator(21);
+  auto ode = std::make_shared<dynamics::NeuralOde>(dims_of(spec), dynamics::NeuralOdeConfig{});
+  nn::init_default(*ode, init_gen);
+  auto sde = std::make_shared<dynamics::NeuralSde>(ode, dynamics::NeuralSdeConfig{});
+  sde->init_generator(init_gen);
+  auto agent = small_sac(spec, 8);
+  const auto stats = sde->standardizer();
+  const auto obs = at::normal(0.0, 1.0, {1, spec.obs_dim}, init_gen);
+  auto planner_with = [&](const std::string& precision, bool compare) {
+    auto config = config_of(256, 5, 0.99);
+    config.precision = precision;
+    config.compare_f32 = compare;
+    return std::make_unique<MpcPlanner>(config, spec);
+  };
+  auto plan_on = [&](MpcPlanner& planner) {
+    auto gen = nn::make_generator(31);
+    auto result = planner.plan(*sde, sde->init(obs, gen), *agent, stats, gen);
+    return std::make_pair(result, at::normal(0.0, 1.0, {4}, gen));  // the stream after the plan
+  };
+  auto f32_planner = planner_with("f32", false), bf16_planner = planner_with("bf16", false);
+  auto compared = planner_with("bf16", true);
+  const auto [f32, f32_after] = plan_on(*f32_planner);
+  const auto [bf16, bf16_after] = plan_on(*bf16_planner);
+  const auto [both, both_after] = plan_on(*compared);
+  EXPECT_TRUE(torch::equal(both.action, bf16.action));
+  EXPECT_EQ(both.best_value, bf16.best_value);
+  EXPECT_TRUE(torch::equal(both_after, bf16_after));
+  EXPECT_TRUE(torch::equal(bf16_after, f32_after));  // bf16 draws as many numbers as f32
+  ASSERT_EQ(compared->comparison().plans, 1);
+  EXPECT_EQ(compared->comparison().same_choice, bf16.best == f32.best ? 1 : 0);
+  EXPECT_GE(compared->comparison().value_lost, 0.0);
+  if (bf16.best == f32.best) EXPECT_EQ(compared->comparison().value_lost, 0.0);
+  // bf16 values are f32's to within bf16's rounding carried through a short horizon.
+  EXPECT_NEAR(bf16.mean_value, f32.mean_value, 0.05 * std::abs(f32.mean_value) + 0.05);
+}
+
 TEST(MpcPlanner, BadConfigValuesNameTheField) {
   struct Case {
     const char* field;
@@ -301,6 +343,7 @@ TEST(MpcPlanner, BadConfigValuesNameTheField) {
       {"planning.gamma", [](MpcConfig& c) { c.gamma = 1.5; }},
       {"planning.reward", [](MpcConfig& c) { c.reward = "true"; }},
       {"planning.terminal_action", [](MpcConfig& c) { c.terminal_action = "median"; }},
+      {"planning.precision", [](MpcConfig& c) { c.precision = "fp16"; }},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.field);

@@ -7,6 +7,7 @@
 #include "ndrl/agents/sac.hpp"
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
+#include "ndrl/nn/fused.hpp"
 
 namespace ndrl::agents {
 
@@ -20,6 +21,8 @@ void MpcConfig::validate(const std::string& prefix) const {
   require(gamma >= 0.0 && gamma <= 1.0, join_field(prefix, "gamma"), gamma, "must be in [0, 1]");
   require_one_of(join_field(prefix, "reward"), reward, {"faithful", "corrected"});
   require_one_of(join_field(prefix, "terminal_action"), terminal_action, {"code", "sample", "mean"});
+  nn::require_precision_supported(nn::parse_precision(precision, join_field(prefix, "precision")),
+                                  join_field(prefix, "precision"));
 }
 
 namespace {
@@ -37,7 +40,9 @@ envs::TaskOptions task_options(const MpcConfig& config) {
 }  // namespace
 
 MpcPlanner::MpcPlanner(const MpcConfig& config, const envs::EnvSpec& spec)
-    : config_(validated(config)), task_(spec, task_options(config)) {
+    : config_(validated(config)),
+      task_(spec, task_options(config)),
+      precision_(nn::parse_precision(config_.precision, "planning.precision")) {
   const std::int64_t K = config_.population, H = config_.horizon;
   rewards_ = torch::empty({K, H});   // [K, H]
   returns_ = torch::empty({K});      // [K]
@@ -52,6 +57,23 @@ bool MpcPlanner::samples_terminal_action(const dynamics::TransitionModel& model)
 
 PlanResult MpcPlanner::plan(dynamics::TransitionModel& model, const dynamics::ModelState& state, Sac& agent,
                             const nn::Standardizer& stats, at::Generator& gen) {
+  if (!(config_.compare_f32 && precision_ == nn::Precision::bf16)) return run(model, state, agent, stats, gen, precision_);
+  at::Generator copy = gen.clone();
+  const PlanResult f32 = run(model, state, agent, stats, copy, nn::Precision::f32);
+  at::Tensor f32_returns;
+  {
+    c10::InferenceMode inference;
+    f32_returns = returns_.clone();
+  }
+  PlanResult result = run(model, state, agent, stats, gen, precision_);
+  ++comparison_.plans;
+  if (result.best == f32.best) ++comparison_.same_choice;
+  comparison_.value_lost += f32.best_value - f32_returns[result.best].item<double>();
+  return result;
+}
+
+PlanResult MpcPlanner::run(dynamics::TransitionModel& model, const dynamics::ModelState& state, Sac& agent,
+                           const nn::Standardizer& stats, at::Generator& gen, nn::Precision precision) {
   const auto& spec = task_.spec();
   const std::int64_t K = config_.population, H = config_.horizon, S = spec.obs_dim;
   if (state.obs.dim() != 2 || state.obs.size(0) != 1 || state.obs.size(1) != S)
@@ -65,6 +87,8 @@ PlanResult MpcPlanner::plan(dynamics::TransitionModel& model, const dynamics::Mo
   PlanResult result;
   {
     c10::InferenceMode inference;
+    // No weight changes during a plan; the fused layers check theirs once, at `precision`.
+    nn::InferenceScope scope(precision);
     // Every candidate starts from (o_t, z_t): broadcast views, no copies.
     dynamics::ModelState s{state.obs.expand({K, S}),  // [K, S]
                            state.latent.defined() ? state.latent.expand({K, state.latent.size(1)}) : at::Tensor()};
@@ -87,6 +111,7 @@ PlanResult MpcPlanner::plan(dynamics::TransitionModel& model, const dynamics::Mo
     // G[k] = sum_h gamma^h r[k, h] + gamma^H min(Q1, Q2)(S[k, H], a_H).
     at::addmv_out(returns_, terminal_value, rewards_, discounts_, std::pow(config_.gamma, static_cast<double>(H)), 1.0);
     const std::int64_t best = returns_.argmax().item<std::int64_t>();
+    result.best = best;
     result.action = first_actions.slice(0, best, best + 1);
     result.best_value = returns_[best].item<double>();
     result.mean_value = returns_.mean().item<double>();

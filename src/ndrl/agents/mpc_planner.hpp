@@ -12,6 +12,7 @@
 #include "ndrl/dynamics/transition_model.hpp"
 #include "ndrl/envs/env.hpp"
 #include "ndrl/envs/task_fns.hpp"
+#include "ndrl/nn/fused.hpp"
 #include "ndrl/nn/normalizer.hpp"
 
 namespace ndrl::agents {
@@ -31,6 +32,13 @@ struct MpcConfig {
   //   code   - a sample from pi for latent models (lode, lsde), pi's mean for the others;
   //   sample - always a sample (the paper); mean - always the mean.
   std::string terminal_action = "code";
+  // The candidate rollouts' matrix products (nn/fused.hpp): f32, or bf16 weights and activations
+  // with float32 accumulation (CPUs with AVX512_BF16 only). Training stays float32.
+  std::string precision = "f32";
+  // With precision bf16: also plan each step in f32 on a copy of the generator (the same draws)
+  // and count how often the two pick the same candidate and the f32 value lost by bf16's pick
+  // (MpcPlanner::comparison). The executed plan and its draws are those of bf16 alone.
+  bool compare_f32 = false;
 
   template <class V>
   void fields(V& v) {
@@ -39,6 +47,8 @@ struct MpcConfig {
     v("gamma", gamma);
     v("reward", reward);
     v("terminal_action", terminal_action);
+    v("precision", precision);
+    v("compare_f32", compare_f32);
   }
   void validate(const std::string& prefix) const;
 };
@@ -47,6 +57,14 @@ struct PlanResult {
   at::Tensor action;         // [1, A] the executed action A[k*, 0], raw units
   double best_value = 0.0;   // G[k*]
   double mean_value = 0.0;   // mean_k G[k]
+  std::int64_t best = 0;     // k*
+};
+
+// bf16 against f32 on the same plan inputs and draws (MpcConfig::compare_f32).
+struct PrecisionComparison {
+  std::int64_t plans = 0;
+  std::int64_t same_choice = 0;  // plans where bf16's k* is f32's k*
+  double value_lost = 0.0;       // sum over plans of G_f32[k*_f32] - G_f32[k*_bf16] (>= 0)
 };
 
 class MpcPlanner {
@@ -64,15 +82,22 @@ class MpcPlanner {
                   const nn::Standardizer& stats, at::Generator& gen);
 
   const MpcConfig& config() const { return config_; }
+  // Totals since the last reset (compare_f32 only).
+  const PrecisionComparison& comparison() const { return comparison_; }
+  void reset_comparison() { comparison_ = {}; }
 
  private:
   bool samples_terminal_action(const dynamics::TransitionModel& model) const;
+  PlanResult run(dynamics::TransitionModel& model, const dynamics::ModelState& state, Sac& agent,
+                 const nn::Standardizer& stats, at::Generator& gen, nn::Precision precision);
 
   MpcConfig config_;
   envs::TaskFns task_;
   at::Tensor rewards_;    // [K, H] r[k, h], refilled by every plan
   at::Tensor discounts_;  // [H] gamma^h
   at::Tensor returns_;    // [K] G[k]
+  nn::Precision precision_;
+  PrecisionComparison comparison_;
 };
 
 }  // namespace ndrl::agents

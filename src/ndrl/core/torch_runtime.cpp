@@ -23,6 +23,23 @@ int resolve_threads(const std::string& setting) {
   return static_cast<int>(value);
 }
 
+namespace {
+// LibTorch 1.13 runs its AVX2 element-wise kernels on AVX-512 CPUs unless ATEN_CPU_CAPABILITY
+// says avx512 (an opt-in since pytorch#80252). The planner's sampling, squashing, clipping and
+// rewards are element-wise work on [K, *] tensors, faster on AVX-512 here (bench_planner), so
+// ndrl opts in for itself, unless the user set the variable. Set before main(): LibTorch reads it
+// once, at the first dispatched kernel.
+const bool g_capability_set_by_ndrl = [] {
+  if (std::getenv("ATEN_CPU_CAPABILITY")) return false;
+  if (!(__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+        __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq")))
+    return false;
+  return setenv("ATEN_CPU_CAPABILITY", "avx512", 0) == 0;
+}();
+}  // namespace
+
+bool cpu_capability_set_by_ndrl() { return g_capability_set_by_ndrl; }
+
 void configure_runtime(int threads) {
   gemm::backend();  // chosen now, so that a backend that cannot run stops the program before any work
   mallopt(M_MMAP_THRESHOLD, 64 << 20);

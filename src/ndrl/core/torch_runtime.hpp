@@ -31,6 +31,8 @@ double measure_matmul_gflops(int n, double seconds);
 
 std::string torch_version();
 std::string torch_cpu_capability();  // the ATen kernel set in use: DEFAULT, AVX2 or AVX512
+// Whether ndrl set ATEN_CPU_CAPABILITY=avx512 itself (the user had not set it; the CPU has it).
+bool cpu_capability_set_by_ndrl();
 int torch_threads();
 
 }  // namespace ndrl

@@ -226,6 +226,12 @@ class PlanningRun {
       ++progress_.episodes;
       if (planner_) train::store_episode(ep, c_.fit.data.window, c_.val_ratio, /*tail_to_train=*/true, train_buf_, val_buf_, rng);
       const auto at = progress_.env_steps;
+      if (planner_ && planner_->comparison().plans > 0) {
+        const auto& c = planner_->comparison();
+        metrics_.add(at, "plan", "bf16_same_choice", static_cast<double>(c.same_choice) / static_cast<double>(c.plans));
+        metrics_.add(at, "plan", "bf16_value_lost", c.value_lost / static_cast<double>(c.plans));
+        planner_->reset_comparison();
+      }
       metrics_.add(at, "train", "episode_return", episode_return);
       metrics_.add(at, "train", "episode_length", length);
       metrics_.add(at, "train", "sac_updates", static_cast<double>(progress_.sac_updates));

@@ -5,6 +5,7 @@
 #include <torch/torch.h>
 
 #include "ndrl/core/config.hpp"
+#include "ndrl/nn/fused.hpp"
 
 namespace ndrl::nn {
 
@@ -122,7 +123,25 @@ torch::Tensor MlpImpl::forward_folded(torch::Tensor x) {
   return out;
 }
 
+bool MlpImpl::use_fused(const torch::Tensor& x) const {
+  return !torch::GradMode::is_enabled() && !spec_.layer_norm && x.is_cpu() && x.scalar_type() == torch::kFloat &&
+         x.dim() >= 1 && fused_inference_enabled();
+}
+
+torch::Tensor MlpImpl::forward_fused(const torch::Tensor& x) {
+  if (!fused_) fused_ = std::make_shared<FusedMlp>();
+  std::vector<DenseLayer> dense;
+  dense.reserve(layers_.size());
+  for (std::size_t i = 0; i < layers_.size(); ++i)
+    dense.push_back({layers_[i]->weight, layers_[i]->bias,
+                     i < spec_.hidden.size() ? spec_.activation : spec_.output_activation});
+  auto shape = x.sizes().vec();
+  shape.back() = spec_.out;
+  return fused_->forward(dense, x.reshape({-1, x.size(-1)})).view(shape);
+}
+
 torch::Tensor MlpImpl::forward(torch::Tensor x) {
+  if (use_fused(x)) return forward_fused(x);
   if (fold_tanh()) {
     auto shape = x.sizes().vec();
     shape.back() = spec_.out;

@@ -7,10 +7,13 @@
 #include <torch/nn/modules/normalization.h>
 #include <torch/nn/pimpl.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace ndrl::nn {
+
+class FusedMlp;
 
 enum class Activation { none, relu, leaky_relu, tanh, silu };
 // "none", "relu", "leaky_relu" (slope 0.2, the paper's), "tanh", "silu" (= swish).
@@ -52,7 +55,12 @@ class MlpImpl : public torch::nn::Module {
   const std::vector<std::pair<torch::Tensor, torch::Tensor>>& folded();
   torch::Tensor forward_folded(torch::Tensor x);
 
+  // Without gradients on the oneDNN backend: every layer one fused primitive (nn/fused.hpp).
+  bool use_fused(const torch::Tensor& x) const;
+  torch::Tensor forward_fused(const torch::Tensor& x);
+
   MlpSpec spec_;
+  std::shared_ptr<FusedMlp> fused_;
   std::vector<torch::nn::Linear> layers_;
   std::vector<torch::nn::LayerNorm> norms_;
   std::vector<std::pair<torch::Tensor, torch::Tensor>> folded_;  // (W^T, b) per layer

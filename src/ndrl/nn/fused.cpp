@@ -1,0 +1,271 @@
+#include "ndrl/nn/fused.hpp"
+
+#include <ATen/ATen.h>
+#include <dnnl.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <utility>
+
+#include "ndrl/core/config.hpp"
+#include "ndrl/core/error.hpp"
+#include "ndrl/core/gemm.hpp"
+
+namespace ndrl::nn {
+
+Precision parse_precision(const std::string& name, const std::string& field) {
+  require_one_of(field, name, {"f32", "bf16"});
+  return name == "bf16" ? Precision::bf16 : Precision::f32;
+}
+
+const char* precision_name(Precision p) { return p == Precision::bf16 ? "bf16" : "f32"; }
+
+bool fused_inference_enabled() {
+  static const bool enabled = [] {
+    const char* v = std::getenv("NDRL_FUSED");
+    if (v && std::string(v) == "0") return false;
+    return gemm::backend().backend == gemm::Backend::onednn;
+  }();
+  return enabled;
+}
+
+bool cpu_runs_bf16() {
+  static const bool native = dnnl::get_effective_cpu_isa() >= dnnl::cpu_isa::avx512_core_bf16;
+  return native;
+}
+
+void require_precision_supported(Precision p, const std::string& field) {
+  if (p != Precision::bf16) return;
+  if (!cpu_runs_bf16())
+    throw BadInput(field + "='bf16': this CPU has no native bf16 products (AVX512_BF16); use f32");
+  if (!fused_inference_enabled())
+    throw BadInput(field + "='bf16': needs the oneDNN backend (NDRL_GEMM is openblas or NDRL_FUSED=0); use f32");
+}
+
+namespace {
+thread_local Precision t_precision = Precision::f32;
+thread_local std::uint64_t t_scope = 0;
+std::atomic<std::uint64_t> g_next_scope{1};
+
+dnnl::engine& engine() {
+  static dnnl::engine e(dnnl::engine::kind::cpu, 0);
+  return e;
+}
+
+// A stream is not to be shared between threads.
+dnnl::stream& stream() {
+  thread_local dnnl::stream s(engine());
+  return s;
+}
+
+using dt = dnnl::memory::data_type;
+using tag = dnnl::memory::format_tag;
+using dims = dnnl::memory::dims;
+
+void append_activation(dnnl::post_ops& ops, Activation a) {
+  switch (a) {
+    case Activation::none: return;
+    case Activation::relu: ops.append_eltwise(1.0f, dnnl::algorithm::eltwise_relu, 0.0f, 0.0f); return;
+    case Activation::leaky_relu: ops.append_eltwise(1.0f, dnnl::algorithm::eltwise_relu, 0.2f, 0.0f); return;
+    case Activation::tanh: ops.append_eltwise(1.0f, dnnl::algorithm::eltwise_tanh, 0.0f, 0.0f); return;
+    case Activation::silu: ops.append_eltwise(1.0f, dnnl::algorithm::eltwise_swish, 1.0f, 0.0f); return;
+  }
+}
+
+bool same_bytes(const at::Tensor& a, const at::Tensor& b) {
+  return a.sizes() == b.sizes() && a.is_contiguous() && a.scalar_type() == at::kFloat && std::memcmp(a.data_ptr(), b.data_ptr(), a.numel() * sizeof(float)) == 0;
+}
+
+// One layer at one batch size and precision.
+struct LayerPlan {
+  dnnl::matmul matmul;
+  dnnl::memory weights;  // packed, owned by oneDNN
+  dnnl::memory bias;     // float32 [1, out], over the packed copy's bias
+  dnnl::memory src, dst; // handles set per call
+  at::Tensor out;        // intermediate output (every layer but the last)
+};
+
+// Every layer at one batch size and precision, with its buffers.
+struct Plan {
+  std::vector<LayerPlan> layers;
+  dnnl::reorder to_bf16;  // the float32 input into `input` (bf16 only)
+  dnnl::memory input_f32, input;
+  at::Tensor input_buffer;
+  dnnl::memory scratchpad;
+  at::Tensor scratch_buffer;
+};
+}  // namespace
+
+struct FusedMlp::Impl {
+  std::vector<at::Tensor> weights, biases;  // float32 copies of what is packed
+  std::vector<Activation> activations;
+  std::map<std::pair<std::int64_t, Precision>, Plan> plans;
+  std::uint64_t verified_scope = 0;
+  std::int64_t packs = 0;
+
+  bool fresh(const std::vector<DenseLayer>& layers) const {
+    if (layers.size() != weights.size()) return false;
+    for (std::size_t i = 0; i < layers.size(); ++i)
+      if (layers[i].activation != activations[i] || !same_bytes(layers[i].weight, weights[i]) ||
+          !same_bytes(layers[i].bias, biases[i]))
+        return false;
+    return true;
+  }
+
+  void copy(const std::vector<DenseLayer>& layers) {
+    weights.clear();
+    biases.clear();
+    activations.clear();
+    for (const auto& l : layers) {
+      if (l.weight.dim() != 2 || l.bias.dim() != 1 || l.weight.size(0) != l.bias.size(0) ||
+          l.weight.scalar_type() != at::kFloat || l.bias.scalar_type() != at::kFloat)
+        throw Error(ExitCode::failure, "fused layers: weight [out, in] and bias [out] of float32 expected");
+      weights.push_back(l.weight.detach().contiguous().clone());
+      biases.push_back(l.bias.detach().contiguous().clone());
+      activations.push_back(l.activation);
+    }
+    for (std::size_t i = 1; i < weights.size(); ++i)
+      if (weights[i].size(1) != weights[i - 1].size(0))
+        throw Error(ExitCode::failure, "fused layers: layer widths do not chain");
+    plans.clear();
+    ++packs;
+  }
+
+  Plan build(std::int64_t m, Precision precision) const {
+    const dt act_type = precision == Precision::bf16 ? dt::bf16 : dt::f32;
+    Plan plan;
+    std::size_t scratch_bytes = 0;
+    const auto opts = at::TensorOptions().dtype(precision == Precision::bf16 ? at::kBFloat16 : at::kFloat);
+    for (std::size_t i = 0; i < weights.size(); ++i) {
+      const std::int64_t in = weights[i].size(1), out = weights[i].size(0);
+      const bool last = i + 1 == weights.size();
+      const dnnl::memory::desc src_md({m, in}, act_type, tag::ab);
+      const dnnl::memory::desc wei_any({in, out}, act_type, tag::any);
+      const dnnl::memory::desc bias_md({1, out}, dt::f32, tag::ab);
+      const dnnl::memory::desc dst_md({m, out}, last ? dt::f32 : act_type, tag::ab);
+      dnnl::post_ops ops;
+      append_activation(ops, activations[i]);
+      dnnl::primitive_attr attr;
+      attr.set_post_ops(ops);
+      attr.set_scratchpad_mode(dnnl::scratchpad_mode::user);
+      const dnnl::matmul::primitive_desc pd(dnnl::matmul::desc(src_md, wei_any, bias_md, dst_md), attr, engine());
+      LayerPlan layer;
+      layer.matmul = dnnl::matmul(pd);
+      // The user's weight [out, in] row-major is [in, out] with strides (1, in): tag ba.
+      dnnl::memory user_weights({{in, out}, dt::f32, tag::ba}, engine(), weights[i].data_ptr());
+      layer.weights = dnnl::memory(pd.weights_desc(), engine());
+      dnnl::reorder(user_weights, layer.weights).execute(stream(), user_weights, layer.weights);
+      layer.bias = dnnl::memory(bias_md, engine(), biases[i].data_ptr());
+      layer.src = dnnl::memory(src_md, engine(), DNNL_MEMORY_NONE);
+      layer.dst = dnnl::memory(dst_md, engine(), DNNL_MEMORY_NONE);
+      if (!last) layer.out = at::empty({m, out}, opts);
+      scratch_bytes = std::max(scratch_bytes, pd.scratchpad_desc().get_size());
+      plan.layers.push_back(std::move(layer));
+    }
+    const std::int64_t in = weights.front().size(1);
+    if (precision == Precision::bf16) {
+      plan.input_f32 = dnnl::memory({{m, in}, dt::f32, tag::ab}, engine(), DNNL_MEMORY_NONE);
+      plan.input_buffer = at::empty({m, in}, opts);
+      plan.input = dnnl::memory({{m, in}, dt::bf16, tag::ab}, engine(), plan.input_buffer.data_ptr());
+      plan.to_bf16 = dnnl::reorder(plan.input_f32, plan.input);
+    }
+    plan.scratch_buffer = at::empty({static_cast<std::int64_t>(scratch_bytes) + 64}, at::kByte);
+    plan.scratchpad = dnnl::memory({{static_cast<std::int64_t>(scratch_bytes)}, dt::u8, tag::a}, engine(),
+                                   plan.scratch_buffer.data_ptr());
+    stream().wait();
+    return plan;
+  }
+};
+
+FusedMlp::FusedMlp() : impl_(std::make_unique<Impl>()) {}
+FusedMlp::~FusedMlp() = default;
+
+std::int64_t FusedMlp::packs() const { return impl_->packs; }
+
+at::Tensor FusedMlp::forward(const std::vector<DenseLayer>& layers, const at::Tensor& x) {
+  Impl& im = *impl_;
+  const std::uint64_t scope = InferenceScope::id();
+  if (scope == 0 || scope != im.verified_scope) {
+    if (!im.fresh(layers)) im.copy(layers);
+    im.verified_scope = scope;
+  }
+  if (x.dim() != 2 || x.size(1) != im.weights.front().size(1) || x.scalar_type() != at::kFloat)
+    throw Error(ExitCode::failure, "fused layers: input [M, " + std::to_string(im.weights.front().size(1)) +
+                                       "] of float32 expected, got " + c10::str(x.sizes()));
+  const std::int64_t m = x.size(0);
+  if (m == 0) return at::empty({0, im.weights.back().size(0)}, at::kFloat);
+  const Precision precision = InferenceScope::precision();
+  auto key = std::make_pair(m, precision);
+  auto it = im.plans.find(key);
+  if (it == im.plans.end()) {
+    if (im.plans.size() >= 16) im.plans.clear();  // batch sizes come and go (evaluation, training)
+    it = im.plans.emplace(key, im.build(m, precision)).first;
+  }
+  Plan& plan = it->second;
+  const at::Tensor input = x.contiguous();
+  auto& s = stream();
+  void* src = input.data_ptr();
+  if (precision == Precision::bf16) {
+    plan.input_f32.set_data_handle(src);
+    plan.to_bf16.execute(s, plan.input_f32, plan.input);
+    src = plan.input_buffer.data_ptr();
+  }
+  at::Tensor out = at::empty({m, im.weights.back().size(0)}, at::kFloat);
+  for (std::size_t i = 0; i < plan.layers.size(); ++i) {
+    LayerPlan& l = plan.layers[i];
+    void* dst = l.out.defined() ? l.out.data_ptr() : out.data_ptr();
+    l.src.set_data_handle(src);
+    l.dst.set_data_handle(dst);
+    l.matmul.execute(s, {{DNNL_ARG_SRC, l.src},
+                         {DNNL_ARG_WEIGHTS, l.weights},
+                         {DNNL_ARG_BIAS, l.bias},
+                         {DNNL_ARG_DST, l.dst},
+                         {DNNL_ARG_SCRATCHPAD, plan.scratchpad}});
+    src = dst;
+  }
+  s.wait();
+  return out;
+}
+
+double packed_matmul_seconds(std::int64_t m, std::int64_t k, std::int64_t n, Precision precision,
+                             double (*clock)(), double budget_s) {
+  const dt type = precision == Precision::bf16 ? dt::bf16 : dt::f32;
+  const dnnl::memory::desc src_md({m, k}, type, tag::ab), dst_md({m, n}, dt::f32, tag::ab);
+  const dnnl::matmul::primitive_desc pd(dnnl::matmul::desc(src_md, {{k, n}, type, tag::any}, dst_md), engine());
+  const dnnl::matmul matmul(pd);
+  dnnl::memory src(src_md, engine()), weights(pd.weights_desc(), engine()), dst(dst_md, engine());
+  std::memset(src.get_data_handle(), 0, src_md.get_size());  // zeros: no denormals, no NaNs
+  std::memset(weights.get_data_handle(), 0, pd.weights_desc().get_size());
+  auto& s = stream();
+  auto once = [&] {
+    matmul.execute(s, {{DNNL_ARG_SRC, src}, {DNNL_ARG_WEIGHTS, weights}, {DNNL_ARG_DST, dst}});
+    s.wait();
+  };
+  once();
+  long reps = 0;
+  const double start = clock();
+  double elapsed = 0;
+  do {
+    once();
+    ++reps;
+    elapsed = clock() - start;
+  } while (elapsed < budget_s);
+  return elapsed / static_cast<double>(reps);
+}
+
+InferenceScope::InferenceScope(Precision precision) : previous_precision_(t_precision), previous_id_(t_scope) {
+  t_precision = precision;
+  t_scope = g_next_scope.fetch_add(1);
+}
+
+InferenceScope::~InferenceScope() {
+  t_precision = previous_precision_;
+  t_scope = previous_id_;
+}
+
+Precision InferenceScope::precision() { return t_precision; }
+std::uint64_t InferenceScope::id() { return t_scope; }
+
+}  // namespace ndrl::nn
