@@ -131,9 +131,7 @@ int cmd_doctor(int threads) {
     return std::string(v ? v : "<unset>");
   };
   std::printf("ndrl doctor\n");
-  std::printf("  LibTorch             %s (CPU kernels: %s; ATEN_CPU_CAPABILITY=%s%s)\n", torch_version().c_str(),
-              torch_cpu_capability().c_str(), env_or("ATEN_CPU_CAPABILITY").c_str(),
-              cpu_capability_set_by_ndrl() ? ", set by ndrl" : "");
+  std::printf("  LibTorch             %s (CPU kernels: %s)\n", torch_version().c_str(), torch_cpu_capability().c_str());
   std::printf("  MuJoCo               %s\n", mj_versionString());
   const auto& gemm = gemm::backend();
   std::printf("  GEMM backend         %s (%s; NDRL_GEMM=auto|onednn|openblas)\n", gemm.name.c_str(), gemm.reason.c_str());
@@ -148,7 +146,8 @@ int cmd_doctor(int threads) {
     std::printf("  OpenBLAS kernels     %s\n", blas.openblas_core.c_str());
   }
   std::printf("  OPENBLAS_CORETYPE    %s\n", env_or("OPENBLAS_CORETYPE").c_str());
-  std::printf("  ATEN_CPU_CAPABILITY  %s\n", env_or("ATEN_CPU_CAPABILITY").c_str());
+  std::printf("  ATEN_CPU_CAPABILITY  %s%s\n", env_or("ATEN_CPU_CAPABILITY").c_str(),
+              cpu_capability_set_by_ndrl() ? " (set by ndrl: LibTorch 1.13 keeps AVX-512 opt-in)" : "");
   std::printf("  threads              %d intra-op (LibTorch reports %d)\n", threads, torch_threads());
   std::printf("  assets               %s\n", data_path("assets/mjcf").c_str());
   const double gflops = measure_matmul_gflops(512, 1.0);

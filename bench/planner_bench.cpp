@@ -162,11 +162,10 @@ struct Setup {
 
 void Plan(benchmark::State& state, const std::string& env, const std::string& kind,
           nn::Precision precision = nn::Precision::f32, int threads = 1) {
-  configure_runtime(1);
+  configure_runtime(threads);
   Setup s(env, kind, precision);
   const auto stats = s.model->standardizer();
   s.planner->plan(*s.model, s.start, *s.agent, stats, s.gen);  // packs the weights, once
-  configure_runtime(threads);
   auto clock = threads == 1 ? &bench::cpu_seconds : &wall_seconds;
   const double start = clock();
   for (auto _ : state)
@@ -193,7 +192,8 @@ void Part(benchmark::State& state, const std::string& env, const std::string& ki
   const double start_time = bench::cpu_seconds();
   if (part == "actor") {
     for (auto _ : state)
-      for (std::int64_t h = 0; h <= kHorizon; ++h) benchmark::DoNotOptimize(s.agent->sample(obs, s.gen).action);
+      for (std::int64_t h = 0; h <= kHorizon; ++h)
+        benchmark::DoNotOptimize(s.agent->act(obs, agents::ActMode::stochastic, s.gen));  // as the planner
     products = actor_products(S, A, kHorizon + 1);
   } else if (part == "model") {
     for (auto _ : state) {

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -330,6 +331,51 @@ TEST(MpcPlanner, Bf16ComparisonSeesTheSameDrawsAndChangesNothingExecuted) {
   if (bf16.best == f32.best) EXPECT_EQ(compared->comparison().value_lost, 0.0);
   // bf16 values are f32's to within bf16's rounding carried through a short horizon.
   EXPECT_NEAR(bf16.mean_value, f32.mean_value, 0.05 * std::abs(f32.mean_value) + 0.05);
+}
+
+// On two threads the population is split in two halves with a generator each: the same seed
+// gives the same plan on every run, and each half is what a one-thread plan of that half with
+// the half's generator gives.
+TEST(MpcPlanner, TwoThreadPlansAreReproducibleAndSplitThePopulation) {
+  const auto& spec = hopper_spec();
+  auto init_gen = nn::make_generator(22);
+  auto ode = std::make_shared<dynamics::NeuralOde>(dims_of(spec), dynamics::NeuralOdeConfig{});
+  nn::init_default(*ode, init_gen);
+  auto sde = std::make_shared<dynamics::NeuralSde>(ode, dynamics::NeuralSdeConfig{});
+  sde->init_generator(init_gen);
+  auto agent = small_sac(spec, 9);
+  const auto stats = sde->standardizer();
+  const auto obs = at::normal(0.0, 1.0, {1, spec.obs_dim}, init_gen);
+  const int threads_before = at::get_num_threads();
+  auto plan_on = [&](int threads, int population, std::uint64_t seed) {
+    at::set_num_threads(threads);
+    MpcPlanner planner(config_of(population, 4, 0.99), spec);
+    auto gen = nn::make_generator(seed);
+    const auto start = sde->init(obs, gen);
+    auto result = planner.plan(*sde, start, *agent, stats, gen);
+    at::set_num_threads(threads_before);
+    return result;
+  };
+  const auto first = plan_on(2, 200, 40), again = plan_on(2, 200, 40);
+  EXPECT_TRUE(torch::equal(first.action, again.action));
+  EXPECT_EQ(first.best_value, again.best_value);
+  EXPECT_EQ(first.best, again.best);
+  // The halves: seeds drawn from the plan's generator after the start state's draws.
+  auto gen = nn::make_generator(40);
+  sde->init(obs, gen);
+  const auto seeds = at::randint(std::numeric_limits<std::int64_t>::max(), {2}, gen, at::kLong);
+  double best = -1e300, mean = 0;
+  for (int half = 0; half < 2; ++half) {
+    at::set_num_threads(1);
+    MpcPlanner planner(config_of(100, 4, 0.99), spec);
+    auto half_gen = nn::make_generator(static_cast<std::uint64_t>(seeds[half].item<std::int64_t>()));
+    const auto r = planner.plan(*sde, sde->init(obs, gen), *agent, stats, half_gen);
+    at::set_num_threads(threads_before);
+    best = std::max(best, r.best_value);
+    mean += r.mean_value / 2;
+  }
+  EXPECT_NEAR(first.best_value, best, 1e-4 * std::abs(best) + 1e-5);
+  EXPECT_NEAR(first.mean_value, mean, 1e-4 * std::abs(mean) + 1e-5);
 }
 
 TEST(MpcPlanner, BadConfigValuesNameTheField) {

@@ -2,12 +2,18 @@
 
 #include <torch/torch.h>
 
+#include <ATen/Parallel.h>
+
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "ndrl/agents/sac.hpp"
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
 #include "ndrl/nn/fused.hpp"
+#include "ndrl/nn/init.hpp"
 
 namespace ndrl::agents {
 
@@ -45,6 +51,7 @@ MpcPlanner::MpcPlanner(const MpcConfig& config, const envs::EnvSpec& spec)
       precision_(nn::parse_precision(config_.precision, "planning.precision")) {
   const std::int64_t K = config_.population, H = config_.horizon;
   rewards_ = torch::empty({K, H});   // [K, H]
+  first_actions_ = torch::empty({K, spec.act_dim});  // [K, A]
   returns_ = torch::empty({K});      // [K]
   discounts_ = torch::empty({H});    // [H]
   for (std::int64_t h = 0; h < H; ++h) discounts_[h] = std::pow(config_.gamma, static_cast<double>(h));
@@ -81,44 +88,65 @@ PlanResult MpcPlanner::run(dynamics::TransitionModel& model, const dynamics::Mod
                                        c10::str(state.obs.sizes()));
   if (model.dims().obs_dim != S || model.dims().act_dim != spec.act_dim)
     throw Error(ExitCode::failure, "MPC planner: the model's sizes do not match env " + spec.name);
-  const bool corrected = config_.reward == "corrected";
-  const bool sample_terminal = samples_terminal_action(model);
-
   PlanResult result;
   {
     c10::InferenceMode inference;
     // No weight changes during a plan; the fused layers check theirs once, at `precision`.
     nn::InferenceScope scope(precision);
-    // Every candidate starts from (o_t, z_t): broadcast views, no copies.
-    dynamics::ModelState s{state.obs.expand({K, S}),  // [K, S]
-                           state.latent.defined() ? state.latent.expand({K, state.latent.size(1)}) : at::Tensor()};
-    // The reward's observations: model coordinates (faithful) or raw units (corrected).
-    at::Tensor reward_obs = corrected ? stats.obs_from_model(s.obs) : s.obs;  // [K, S]
-    at::Tensor first_actions;                                                   // [K, A]
-    for (std::int64_t h = 0; h < H; ++h) {
-      const at::Tensor actions = agent.sample(s.obs, gen).action;  // [K, A], raw units
-      if (h == 0) first_actions = actions;
-      // No termination checks in imagination (spec §5): every candidate runs all H steps.
-      dynamics::ModelState next = model.step(s, stats.act_to_model(actions), gen);
-      at::Tensor next_reward_obs = corrected ? stats.obs_from_model(next.obs) : next.obs;
-      rewards_.select(1, h).copy_(task_.reward(reward_obs, actions, next_reward_obs));
-      s = std::move(next);
-      reward_obs = std::move(next_reward_obs);
+    const auto workers = static_cast<int>(std::min<std::int64_t>(at::get_num_threads(), K));
+    if (workers <= 1) {
+      rollout(model, state, agent, stats, gen, 0, K);
+    } else {
+      // The population split across the threads, one generator each, seeded from `gen`: the draws
+      // depend on the thread count (as every result may), never on the scheduling.
+      const at::Tensor seeds = at::randint(std::numeric_limits<std::int64_t>::max(), {workers}, gen, at::kLong);
+      std::vector<at::Generator> gens;
+      for (int w = 0; w < workers; ++w) gens.push_back(nn::make_generator(static_cast<std::uint64_t>(seeds[w].item<std::int64_t>())));
+      const std::uint64_t scope_id = nn::InferenceScope::id();
+      at::parallel_for(0, workers, 1, [&](std::int64_t begin, std::int64_t end) {
+        c10::InferenceMode worker_inference;
+        nn::InferenceScope worker_scope(precision, scope_id);
+        for (std::int64_t w = begin; w < end; ++w)
+          rollout(model, state, agent, stats, gens[static_cast<std::size_t>(w)], K * w / workers, K * (w + 1) / workers);
+      });
     }
-    const at::Tensor terminal_actions = sample_terminal ? agent.sample(s.obs, gen).action
-                                                        : agent.act(s.obs, ActMode::deterministic);  // [K, A]
-    const at::Tensor terminal_value = agent.q_min(s.obs, terminal_actions).view({K});                // [K]
-    // G[k] = sum_h gamma^h r[k, h] + gamma^H min(Q1, Q2)(S[k, H], a_H).
-    at::addmv_out(returns_, terminal_value, rewards_, discounts_, std::pow(config_.gamma, static_cast<double>(H)), 1.0);
     const std::int64_t best = returns_.argmax().item<std::int64_t>();
     result.best = best;
-    result.action = first_actions.slice(0, best, best + 1);
+    result.action = first_actions_.slice(0, best, best + 1);
     result.best_value = returns_[best].item<double>();
     result.mean_value = returns_.mean().item<double>();
   }
   // A normal tensor (not an inference tensor), which the caller may use anywhere.
   result.action = result.action.clone();
   return result;
+}
+
+void MpcPlanner::rollout(dynamics::TransitionModel& model, const dynamics::ModelState& state, Sac& agent,
+                         const nn::Standardizer& stats, at::Generator& gen, std::int64_t begin, std::int64_t end) {
+  const std::int64_t n = end - begin, H = config_.horizon, S = task_.spec().obs_dim;
+  const bool corrected = config_.reward == "corrected";
+  at::Tensor rewards = rewards_.narrow(0, begin, n);  // [n, H]
+  // Every candidate starts from (o_t, z_t): broadcast views, no copies.
+  dynamics::ModelState s{state.obs.expand({n, S}),  // [n, S]
+                         state.latent.defined() ? state.latent.expand({n, state.latent.size(1)}) : at::Tensor()};
+  // The reward's observations: model coordinates (faithful) or raw units (corrected).
+  at::Tensor reward_obs = corrected ? stats.obs_from_model(s.obs) : s.obs;  // [n, S]
+  for (std::int64_t h = 0; h < H; ++h) {
+    const at::Tensor actions = agent.act(s.obs, ActMode::stochastic, gen);  // [n, A], raw units
+    if (h == 0) first_actions_.narrow(0, begin, n).copy_(actions);
+    // No termination checks in imagination (spec §5): every candidate runs all H steps.
+    dynamics::ModelState next = model.step(s, stats.act_to_model(actions), gen);
+    at::Tensor next_reward_obs = corrected ? stats.obs_from_model(next.obs) : next.obs;
+    rewards.select(1, h).copy_(task_.reward(reward_obs, actions, next_reward_obs));
+    s = std::move(next);
+    reward_obs = std::move(next_reward_obs);
+  }
+  const at::Tensor terminal_actions = samples_terminal_action(model) ? agent.act(s.obs, ActMode::stochastic, gen)
+                                                                      : agent.act(s.obs, ActMode::deterministic);  // [n, A]
+  const at::Tensor terminal_value = agent.q_min(s.obs, terminal_actions).view({n});                              // [n]
+  // G[k] = sum_h gamma^h r[k, h] + gamma^H min(Q1, Q2)(S[k, H], a_H).
+  at::Tensor returns = returns_.narrow(0, begin, n);
+  at::addmv_out(returns, terminal_value, rewards, discounts_, std::pow(config_.gamma, static_cast<double>(H)), 1.0);
 }
 
 }  // namespace ndrl::agents

@@ -76,8 +76,10 @@ class MpcPlanner {
   // lode/lsde, latent [1, L] = the filtered z_t). `stats`: the model's standardizer (model <->
   // raw units, for the corrected reward and the model's action coordinates). Every draw (actor
   // samples, SDE noise) comes from `gen`, in the order: per step the actor's [K, A] normals, then
-  // the model's noise; then the terminal action's normals when it is sampled. Runs under
-  // c10::InferenceMode; the returned action is an ordinary tensor.
+  // the model's noise; then the terminal action's normals when it is sampled. On N > 1 LibTorch
+  // threads the population is split into N contiguous parts run in parallel, each drawing in that
+  // order from its own generator seeded by N draws from `gen`. Runs under c10::InferenceMode; the
+  // returned action is an ordinary tensor.
   PlanResult plan(dynamics::TransitionModel& model, const dynamics::ModelState& state, Sac& agent,
                   const nn::Standardizer& stats, at::Generator& gen);
 
@@ -90,12 +92,16 @@ class MpcPlanner {
   bool samples_terminal_action(const dynamics::TransitionModel& model) const;
   PlanResult run(dynamics::TransitionModel& model, const dynamics::ModelState& state, Sac& agent,
                  const nn::Standardizer& stats, at::Generator& gen, nn::Precision precision);
+  // Candidates [begin, end): their first actions, rewards and returns into the members' rows.
+  void rollout(dynamics::TransitionModel& model, const dynamics::ModelState& state, Sac& agent,
+               const nn::Standardizer& stats, at::Generator& gen, std::int64_t begin, std::int64_t end);
 
   MpcConfig config_;
   envs::TaskFns task_;
   at::Tensor rewards_;    // [K, H] r[k, h], refilled by every plan
   at::Tensor discounts_;  // [H] gamma^h
   at::Tensor returns_;    // [K] G[k]
+  at::Tensor first_actions_;  // [K, A] A[k, 0]
   nn::Precision precision_;
   PrecisionComparison comparison_;
 };

@@ -11,6 +11,7 @@
 #include "ndrl/core/files.hpp"
 #include "ndrl/envs/env.hpp"
 #include "ndrl/nn/checkpoint.hpp"
+#include "ndrl/nn/fused.hpp"
 #include "ndrl/nn/init.hpp"
 
 namespace ndrl::agents {
@@ -59,7 +60,7 @@ SacDims SacDims::from_env(const envs::EnvSpec& spec) {
 // ---- networks -------------------------------------------------------------------------------
 
 SacActorImpl::SacActorImpl(int obs_dim, int act_dim, int hidden, double log_std_min, double log_std_max)
-    : log_std_min_(log_std_min), log_std_max_(log_std_max) {
+    : log_std_min_(log_std_min), log_std_max_(log_std_max), fused_(std::make_shared<nn::FusedMlp>()) {
   trunk_ = register_module("trunk", nn::Mlp(nn::MlpSpec::uniform(obs_dim, hidden, hidden, 1, nn::Activation::relu,
                                                                  nn::Activation::relu)));
   mean_ = register_module("mean", torch::nn::Linear(hidden, act_dim));
@@ -67,6 +68,17 @@ SacActorImpl::SacActorImpl(int obs_dim, int act_dim, int hidden, double log_std_
 }
 
 SacActorImpl::Output SacActorImpl::forward(const at::Tensor& obs) {
+  if (!torch::GradMode::is_enabled() && obs.dim() == 2 && obs.scalar_type() == torch::kFloat &&
+      nn::fused_inference_enabled()) {
+    const auto& trunk = trunk_->layers();
+    const std::vector<nn::DenseLayer> layers{
+        {trunk[0]->weight, trunk[0]->bias, nn::Activation::relu},
+        {trunk[1]->weight, trunk[1]->bias, nn::Activation::relu},
+        {torch::cat({mean_->weight, log_std_->weight}), torch::cat({mean_->bias, log_std_->bias}), nn::Activation::none}};
+    const auto out = fused_->forward(layers, obs);  // [B, 2A]
+    const std::int64_t A = mean_->weight.size(0);
+    return {out.narrow(1, 0, A), torch::clamp(out.narrow(1, A, A), log_std_min_, log_std_max_)};
+  }
   const auto h = trunk_->forward(obs);
   return {mean_->forward(h), torch::clamp(log_std_->forward(h), log_std_min_, log_std_max_)};
 }
@@ -152,7 +164,12 @@ nn::SquashedSample Sac::sample(const at::Tensor& obs, c10::optional<at::Generato
 
 at::Tensor Sac::act(const at::Tensor& obs, ActMode mode, c10::optional<at::Generator> gen) {
   torch::NoGradGuard no_grad;
-  if (mode == ActMode::stochastic) return sample(obs, gen).action;
+  if (mode == ActMode::stochastic) {
+    if (!gen.has_value())
+      throw Error(ExitCode::failure, "SAC: a stochastic action needs an explicit seeded generator");
+    const auto out = actor_->forward(obs);
+    return nn::squashed_gaussian_action(out.mean, out.log_std, gen, dims_.action_scale, dims_.action_bias);
+  }
   return torch::tanh(actor_->forward(obs).mean) * dims_.action_scale + dims_.action_bias;
 }
 

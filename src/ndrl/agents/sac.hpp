@@ -100,6 +100,8 @@ class SacActorImpl : public torch::nn::Module {
   double log_std_min_, log_std_max_;
   nn::Mlp trunk_{nullptr};  // S -> hidden -> hidden, ReLU after both
   torch::nn::Linear mean_{nullptr}, log_std_{nullptr};
+  // Without gradients: the trunk and both heads (as one [hidden -> 2A] layer) fused.
+  std::shared_ptr<nn::FusedMlp> fused_;
 };
 TORCH_MODULE(SacActor);
 

@@ -1,12 +1,15 @@
 #include "ndrl/nn/fused.hpp"
 
 #include <ATen/ATen.h>
+#include <ATen/Parallel.h>
 #include <dnnl.hpp>
 
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <mutex>
+#include <tuple>
 #include <utility>
 
 #include "ndrl/core/config.hpp"
@@ -101,9 +104,12 @@ struct Plan {
 struct FusedMlp::Impl {
   std::vector<at::Tensor> weights, biases;  // float32 copies of what is packed
   std::vector<Activation> activations;
-  std::map<std::pair<std::int64_t, Precision>, Plan> plans;
+  // Per batch size, precision, thread count and worker slot (at::get_thread_num(): each thread of
+  // a parallel region has its own buffers; the packed weights are read-only once built).
+  std::map<std::tuple<std::int64_t, Precision, int, int>, Plan> plans;
   std::uint64_t verified_scope = 0;
   std::int64_t packs = 0;
+  std::mutex mutex;  // guards the above; held while checking, packing and finding a plan
 
   bool fresh(const std::vector<DenseLayer>& layers) const {
     if (layers.size() != weights.size()) return false;
@@ -186,24 +192,34 @@ std::int64_t FusedMlp::packs() const { return impl_->packs; }
 
 at::Tensor FusedMlp::forward(const std::vector<DenseLayer>& layers, const at::Tensor& x) {
   Impl& im = *impl_;
-  const std::uint64_t scope = InferenceScope::id();
-  if (scope == 0 || scope != im.verified_scope) {
-    if (!im.fresh(layers)) im.copy(layers);
-    im.verified_scope = scope;
-  }
-  if (x.dim() != 2 || x.size(1) != im.weights.front().size(1) || x.scalar_type() != at::kFloat)
-    throw Error(ExitCode::failure, "fused layers: input [M, " + std::to_string(im.weights.front().size(1)) +
-                                       "] of float32 expected, got " + c10::str(x.sizes()));
+  Plan* found = nullptr;
+  std::int64_t out_width = 0;
   const std::int64_t m = x.size(0);
-  if (m == 0) return at::empty({0, im.weights.back().size(0)}, at::kFloat);
   const Precision precision = InferenceScope::precision();
-  auto key = std::make_pair(m, precision);
-  auto it = im.plans.find(key);
-  if (it == im.plans.end()) {
-    if (im.plans.size() >= 16) im.plans.clear();  // batch sizes come and go (evaluation, training)
-    it = im.plans.emplace(key, im.build(m, precision)).first;
+  {
+    std::lock_guard<std::mutex> lock(im.mutex);
+    const std::uint64_t scope = InferenceScope::id();
+    if (scope == 0 || scope != im.verified_scope) {
+      if (!im.fresh(layers)) im.copy(layers);
+      im.verified_scope = scope;
+    }
+    if (x.dim() != 2 || x.size(1) != im.weights.front().size(1) || x.scalar_type() != at::kFloat)
+      throw Error(ExitCode::failure, "fused layers: input [M, " + std::to_string(im.weights.front().size(1)) +
+                                         "] of float32 expected, got " + c10::str(x.sizes()));
+    out_width = im.weights.back().size(0);
+    if (m == 0) return at::empty({0, out_width}, at::kFloat);
+    // oneDNN sizes its work split for the threads there are when a primitive is made.
+    const auto key = std::make_tuple(m, precision, at::get_num_threads(), at::get_thread_num());
+    auto it = im.plans.find(key);
+    if (it == im.plans.end()) {
+      // Batch sizes come and go (evaluation, training). Not inside a parallel region, where
+      // another worker may be running on its plan.
+      if (im.plans.size() >= 32 && !at::in_parallel_region()) im.plans.clear();
+      it = im.plans.emplace(key, im.build(m, precision)).first;
+    }
+    found = &it->second;
   }
-  Plan& plan = it->second;
+  Plan& plan = *found;
   const at::Tensor input = x.contiguous();
   auto& s = stream();
   void* src = input.data_ptr();
@@ -212,7 +228,7 @@ at::Tensor FusedMlp::forward(const std::vector<DenseLayer>& layers, const at::Te
     plan.to_bf16.execute(s, plan.input_f32, plan.input);
     src = plan.input_buffer.data_ptr();
   }
-  at::Tensor out = at::empty({m, im.weights.back().size(0)}, at::kFloat);
+  at::Tensor out = at::empty({m, out_width}, at::kFloat);
   for (std::size_t i = 0; i < plan.layers.size(); ++i) {
     LayerPlan& l = plan.layers[i];
     void* dst = l.out.defined() ? l.out.data_ptr() : out.data_ptr();
@@ -255,9 +271,12 @@ double packed_matmul_seconds(std::int64_t m, std::int64_t k, std::int64_t n, Pre
   return elapsed / static_cast<double>(reps);
 }
 
-InferenceScope::InferenceScope(Precision precision) : previous_precision_(t_precision), previous_id_(t_scope) {
+InferenceScope::InferenceScope(Precision precision) : InferenceScope(precision, g_next_scope.fetch_add(1)) {}
+
+InferenceScope::InferenceScope(Precision precision, std::uint64_t shared_id)
+    : previous_precision_(t_precision), previous_id_(t_scope) {
   t_precision = precision;
-  t_scope = g_next_scope.fetch_add(1);
+  t_scope = shared_id;
 }
 
 InferenceScope::~InferenceScope() {

@@ -39,6 +39,9 @@ void require_precision_supported(Precision p, const std::string& field);
 class InferenceScope {
  public:
   explicit InferenceScope(Precision precision = Precision::f32);
+  // The same scope on another thread (the workers of a parallel plan): `shared_id` is the
+  // parent's id(), so that each network is still checked once for all of them.
+  InferenceScope(Precision precision, std::uint64_t shared_id);
   ~InferenceScope();
   InferenceScope(const InferenceScope&) = delete;
   InferenceScope& operator=(const InferenceScope&) = delete;
@@ -58,6 +61,8 @@ struct DenseLayer {
   Activation activation = Activation::none;
 };
 
+// Thread-safe: threads may call one FusedMlp at once (each worker of a parallel region runs on
+// buffers of its own).
 class FusedMlp {
  public:
   FusedMlp();

@@ -61,7 +61,7 @@ torch::Tensor activate(torch::Tensor x, Activation a) {
   return x;
 }
 
-MlpImpl::MlpImpl(MlpSpec spec) : spec_(std::move(spec)) {
+MlpImpl::MlpImpl(MlpSpec spec) : spec_(std::move(spec)), fused_(std::make_shared<FusedMlp>()) {
   int fan_in = spec_.in;
   for (std::size_t i = 0; i <= spec_.hidden.size(); ++i) {
     const int width = i < spec_.hidden.size() ? spec_.hidden[i] : spec_.out;
@@ -129,7 +129,6 @@ bool MlpImpl::use_fused(const torch::Tensor& x) const {
 }
 
 torch::Tensor MlpImpl::forward_fused(const torch::Tensor& x) {
-  if (!fused_) fused_ = std::make_shared<FusedMlp>();
   std::vector<DenseLayer> dense;
   dense.reserve(layers_.size());
   for (std::size_t i = 0; i < layers_.size(); ++i)

@@ -21,4 +21,10 @@ SquashedSample squashed_gaussian_sample(const at::Tensor& mean, const at::Tensor
   return {squashed * scale + bias, log_prob, torch::tanh(mean) * scale + bias};
 }
 
+at::Tensor squashed_gaussian_action(const at::Tensor& mean, const at::Tensor& log_std, c10::optional<at::Generator> gen,
+                                    double scale, double bias) {
+  const auto eps = at::normal(0.0, 1.0, mean.sizes(), gen, mean.options());
+  return torch::tanh(mean + log_std.exp() * eps) * scale + bias;
+}
+
 }  // namespace ndrl::nn

@@ -21,4 +21,9 @@ struct SquashedSample {
 SquashedSample squashed_gaussian_sample(const at::Tensor& mean, const at::Tensor& log_std,
                                         c10::optional<at::Generator> gen, double scale = 1.0, double bias = 0.0);
 
+// The action of squashed_gaussian_sample alone, from the same draws (no log-probability, no mean
+// action): what a planner needs, in a third of the element-wise passes.
+at::Tensor squashed_gaussian_action(const at::Tensor& mean, const at::Tensor& log_std, c10::optional<at::Generator> gen,
+                                    double scale = 1.0, double bias = 0.0);
+
 }  // namespace ndrl::nn
