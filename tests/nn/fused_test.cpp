@@ -74,6 +74,15 @@ TEST_F(Fused, EveryActivationAndShapeMatchesTheLayersWrittenOut) {
     }
 }
 
+TEST_F(Fused, WeightsStoredInByOutGiveTheSameLayers) {
+  const auto layers = random_layers({6, 30, 30, 5}, Activation::silu, Activation::none, 12);
+  std::vector<DenseLayer> transposed;
+  for (const auto& l : layers) transposed.push_back({l.weight.t().contiguous(), l.bias, l.activation, true});
+  FusedMlp fused;
+  const auto x = at::normal(0.0, 1.0, {40, 6}, make_generator(13));
+  EXPECT_LT(relative_error(fused.forward(transposed, x), reference(layers, x)), 2e-5);
+}
+
 TEST_F(Fused, StridedInputsAndZeroRowsAreHandled) {
   const auto layers = random_layers({6, 40, 4}, Activation::relu, Activation::none, 3);
   FusedMlp fused;

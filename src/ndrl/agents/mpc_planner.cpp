@@ -82,7 +82,7 @@ PlanResult MpcPlanner::plan(dynamics::TransitionModel& model, const dynamics::Mo
 PlanResult MpcPlanner::run(dynamics::TransitionModel& model, const dynamics::ModelState& state, Sac& agent,
                            const nn::Standardizer& stats, at::Generator& gen, nn::Precision precision) {
   const auto& spec = task_.spec();
-  const std::int64_t K = config_.population, H = config_.horizon, S = spec.obs_dim;
+  const std::int64_t K = config_.population, S = spec.obs_dim;
   if (state.obs.dim() != 2 || state.obs.size(0) != 1 || state.obs.size(1) != S)
     throw Error(ExitCode::failure, "MPC planner: the start observation must be [1, " + std::to_string(S) + "], got " +
                                        c10::str(state.obs.sizes()));

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ndrl/core/config.hpp"
+#include "ndrl/nn/fused.hpp"
 
 namespace ndrl::dynamics {
 
@@ -130,15 +131,31 @@ at::Tensor GaussianEnsemble::bound_logvar(const at::Tensor& raw) const {
 
 EnsemblePrediction GaussianEnsemble::forward_members(const at::Tensor& scaled, const at::Tensor& subset) {
   const std::int64_t groups = subset.defined() ? subset.size(0) : members();
-  auto h = scaled.dim() == 2 ? scaled.unsqueeze(0).expand({groups, scaled.size(0), scaled.size(1)}) : scaled;
   const std::size_t last = weights_.size() - 1;
+  const std::int64_t d = output_dim();
+  if (!torch::GradMode::is_enabled() && scaled.scalar_type() == torch::kFloat && nn::fused_inference_enabled()) {
+    if (fused_.size() != static_cast<std::size_t>(members())) {
+      fused_.clear();
+      for (std::int64_t m = 0; m < members(); ++m) fused_.push_back(std::make_shared<nn::FusedMlp>());
+    }
+    std::vector<at::Tensor> outs;
+    std::vector<nn::DenseLayer> layers(last + 1);
+    for (std::int64_t g = 0; g < groups; ++g) {
+      const std::int64_t m = subset.defined() ? subset[g].item<std::int64_t>() : g;
+      for (std::size_t l = 0; l <= last; ++l)
+        layers[l] = {weights_[l][m], biases_[l][m].view({-1}), l < last ? activation_ : nn::Activation::none, true};
+      outs.push_back(fused_[static_cast<std::size_t>(m)]->forward(layers, scaled.dim() == 2 ? scaled : scaled[g]));
+    }
+    const auto h = torch::stack(outs);  // [G, B, 2 out]
+    return {h.slice(-1, 0, d), bound_logvar(h.slice(-1, d, 2 * d))};
+  }
+  auto h = scaled.dim() == 2 ? scaled.unsqueeze(0).expand({groups, scaled.size(0), scaled.size(1)}) : scaled;
   for (std::size_t l = 0; l <= last; ++l) {
     const auto w = subset.defined() ? weights_[l].index_select(0, subset) : weights_[l];  // [G, in, out]
     const auto b = subset.defined() ? biases_[l].index_select(0, subset) : biases_[l];    // [G, 1, out]
     h = torch::baddbmm(b, h, w);                                                          // [G, B, out]
     if (l < last) h = nn::activate(h, activation_);
   }
-  const std::int64_t d = output_dim();
   return {h.slice(-1, 0, d), bound_logvar(h.slice(-1, d, 2 * d))};
 }
 

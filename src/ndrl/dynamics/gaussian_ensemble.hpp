@@ -13,6 +13,7 @@
 #include <ATen/core/Tensor.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -163,6 +164,8 @@ class GaussianEnsemble : public TransitionModel {
   at::Tensor max_logvar_, min_logvar_;
   at::Tensor input_mean_, input_std_;  // [S + A]
   at::Tensor elite_index_;             // [elites] int64
+  // Without gradients: each member's layers as one fused net (nn/fused.hpp), one per member.
+  std::vector<std::shared_ptr<nn::FusedMlp>> fused_;
 };
 
 }  // namespace ndrl::dynamics

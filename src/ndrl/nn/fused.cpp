@@ -104,6 +104,9 @@ struct Plan {
 struct FusedMlp::Impl {
   std::vector<at::Tensor> weights, biases;  // float32 copies of what is packed
   std::vector<Activation> activations;
+  std::vector<bool> in_out;
+  std::int64_t in_of(std::size_t i) const { return weights[i].size(in_out[i] ? 0 : 1); }
+  std::int64_t out_of(std::size_t i) const { return weights[i].size(in_out[i] ? 1 : 0); }
   // Per batch size, precision, thread count and worker slot (at::get_thread_num(): each thread of
   // a parallel region has its own buffers; the packed weights are read-only once built).
   std::map<std::tuple<std::int64_t, Precision, int, int>, Plan> plans;
@@ -114,7 +117,7 @@ struct FusedMlp::Impl {
   bool fresh(const std::vector<DenseLayer>& layers) const {
     if (layers.size() != weights.size()) return false;
     for (std::size_t i = 0; i < layers.size(); ++i)
-      if (layers[i].activation != activations[i] || !same_bytes(layers[i].weight, weights[i]) ||
+      if (layers[i].activation != activations[i] || layers[i].in_out != in_out[i] || !same_bytes(layers[i].weight, weights[i]) ||
           !same_bytes(layers[i].bias, biases[i]))
         return false;
     return true;
@@ -124,16 +127,18 @@ struct FusedMlp::Impl {
     weights.clear();
     biases.clear();
     activations.clear();
+    in_out.clear();
     for (const auto& l : layers) {
-      if (l.weight.dim() != 2 || l.bias.dim() != 1 || l.weight.size(0) != l.bias.size(0) ||
+      if (l.weight.dim() != 2 || l.bias.dim() != 1 || l.weight.size(l.in_out ? 1 : 0) != l.bias.size(0) ||
           l.weight.scalar_type() != at::kFloat || l.bias.scalar_type() != at::kFloat)
         throw Error(ExitCode::failure, "fused layers: weight [out, in] and bias [out] of float32 expected");
       weights.push_back(l.weight.detach().contiguous().clone());
       biases.push_back(l.bias.detach().contiguous().clone());
       activations.push_back(l.activation);
+      in_out.push_back(l.in_out);
     }
     for (std::size_t i = 1; i < weights.size(); ++i)
-      if (weights[i].size(1) != weights[i - 1].size(0))
+      if (in_of(i) != out_of(i - 1))
         throw Error(ExitCode::failure, "fused layers: layer widths do not chain");
     plans.clear();
     ++packs;
@@ -145,7 +150,7 @@ struct FusedMlp::Impl {
     std::size_t scratch_bytes = 0;
     const auto opts = at::TensorOptions().dtype(precision == Precision::bf16 ? at::kBFloat16 : at::kFloat);
     for (std::size_t i = 0; i < weights.size(); ++i) {
-      const std::int64_t in = weights[i].size(1), out = weights[i].size(0);
+      const std::int64_t in = in_of(i), out = out_of(i);
       const bool last = i + 1 == weights.size();
       const dnnl::memory::desc src_md({m, in}, act_type, tag::ab);
       const dnnl::memory::desc wei_any({in, out}, act_type, tag::any);
@@ -160,7 +165,7 @@ struct FusedMlp::Impl {
       LayerPlan layer;
       layer.matmul = dnnl::matmul(pd);
       // The user's weight [out, in] row-major is [in, out] with strides (1, in): tag ba.
-      dnnl::memory user_weights({{in, out}, dt::f32, tag::ba}, engine(), weights[i].data_ptr());
+      dnnl::memory user_weights({{in, out}, dt::f32, in_out[i] ? tag::ab : tag::ba}, engine(), weights[i].data_ptr());
       layer.weights = dnnl::memory(pd.weights_desc(), engine());
       dnnl::reorder(user_weights, layer.weights).execute(stream(), user_weights, layer.weights);
       layer.bias = dnnl::memory(bias_md, engine(), biases[i].data_ptr());
@@ -170,7 +175,7 @@ struct FusedMlp::Impl {
       scratch_bytes = std::max(scratch_bytes, pd.scratchpad_desc().get_size());
       plan.layers.push_back(std::move(layer));
     }
-    const std::int64_t in = weights.front().size(1);
+    const std::int64_t in = in_of(0);
     if (precision == Precision::bf16) {
       plan.input_f32 = dnnl::memory({{m, in}, dt::f32, tag::ab}, engine(), DNNL_MEMORY_NONE);
       plan.input_buffer = at::empty({m, in}, opts);
@@ -203,10 +208,10 @@ at::Tensor FusedMlp::forward(const std::vector<DenseLayer>& layers, const at::Te
       if (!im.fresh(layers)) im.copy(layers);
       im.verified_scope = scope;
     }
-    if (x.dim() != 2 || x.size(1) != im.weights.front().size(1) || x.scalar_type() != at::kFloat)
-      throw Error(ExitCode::failure, "fused layers: input [M, " + std::to_string(im.weights.front().size(1)) +
+    if (x.dim() != 2 || x.size(1) != im.in_of(0) || x.scalar_type() != at::kFloat)
+      throw Error(ExitCode::failure, "fused layers: input [M, " + std::to_string(im.in_of(0)) +
                                          "] of float32 expected, got " + c10::str(x.sizes()));
-    out_width = im.weights.back().size(0);
+    out_width = im.out_of(im.weights.size() - 1);
     if (m == 0) return at::empty({0, out_width}, at::kFloat);
     // oneDNN sizes its work split for the threads there are when a primitive is made.
     const auto key = std::make_tuple(m, precision, at::get_num_threads(), at::get_thread_num());

@@ -54,11 +54,13 @@ class InferenceScope {
   std::uint64_t previous_id_;
 };
 
-// One dense layer: y = act(x W^T + b). weight [out, in], bias [out], both float32.
+// One dense layer: y = act(x W^T + b). weight [out, in] (or [in, out] with in_out set, as the
+// batched ensembles store theirs), bias [out], both float32.
 struct DenseLayer {
   at::Tensor weight;
   at::Tensor bias;
   Activation activation = Activation::none;
+  bool in_out = false;
 };
 
 // Thread-safe: threads may call one FusedMlp at once (each worker of a parallel region runs on
