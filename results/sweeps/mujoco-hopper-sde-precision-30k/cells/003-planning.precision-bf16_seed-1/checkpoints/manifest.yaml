@@ -1,5 +1,5 @@
-epochs_done: 2
-state: state-2.pt
-models: models-2.pt
+epochs_done: 5
+state: state-5.pt
+models: models-5.pt
 model_pool: false
 phase: running
