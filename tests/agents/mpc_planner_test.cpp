@@ -292,19 +292,32 @@ TEST(MpcPlanner, PlansWithEveryModelKind) {
   }
 }
 
+// An N-SDE on its N-ODE (default initialisation from `seed`), a small SAC and a start
+// observation, at hopper's sizes.
+struct SdeSetup {
+  const envs::EnvSpec& spec = hopper_spec();
+  std::shared_ptr<dynamics::NeuralSde> sde;
+  std::unique_ptr<Sac> agent;
+  nn::Standardizer stats;
+  at::Tensor obs;
+  SdeSetup(std::uint64_t seed, std::uint64_t agent_seed) {
+    auto init_gen = nn::make_generator(seed);
+    auto ode = std::make_shared<dynamics::NeuralOde>(dims_of(spec), dynamics::NeuralOdeConfig{});
+    nn::init_default(*ode, init_gen);
+    sde = std::make_shared<dynamics::NeuralSde>(ode, dynamics::NeuralSdeConfig{});
+    sde->init_generator(init_gen);
+    agent = small_sac(spec, agent_seed);
+    stats = sde->standardizer();
+    obs = at::normal(0.0, 1.0, {1, spec.obs_dim}, init_gen);
+  }
+};
+
 // bf16 plans (nn/fused.hpp) on the real N-SDE: compare_f32 runs an f32 plan on the same draws
 // beside it and leaves the executed bf16 plan, and the generator's stream after it, untouched.
 TEST(MpcPlanner, Bf16ComparisonSeesTheSameDrawsAndChangesNothingExecuted) {
   if (!nn::cpu_runs_bf16() || !nn::fused_inference_enabled()) GTEST_SKIP() << "no native bf16 here";
-  const auto& spec = hopper_spec();
-  auto init_gen = nn::make_generator(21);
-  auto ode = std::make_shared<dynamics::NeuralOde>(dims_of(spec), dynamics::NeuralOdeConfig{});
-  nn::init_default(*ode, init_gen);
-  auto sde = std::make_shared<dynamics::NeuralSde>(ode, dynamics::NeuralSdeConfig{});
-  sde->init_generator(init_gen);
-  auto agent = small_sac(spec, 8);
-  const auto stats = sde->standardizer();
-  const auto obs = at::normal(0.0, 1.0, {1, spec.obs_dim}, init_gen);
+  const SdeSetup setup(21, 8);
+  const auto& [spec, sde, agent, stats, obs] = setup;
   auto planner_with = [&](const std::string& precision, bool compare) {
     auto config = config_of(256, 5, 0.99);
     config.precision = precision;
@@ -337,15 +350,8 @@ TEST(MpcPlanner, Bf16ComparisonSeesTheSameDrawsAndChangesNothingExecuted) {
 // gives the same plan on every run, and each half is what a one-thread plan of that half with
 // the half's generator gives.
 TEST(MpcPlanner, TwoThreadPlansAreReproducibleAndSplitThePopulation) {
-  const auto& spec = hopper_spec();
-  auto init_gen = nn::make_generator(22);
-  auto ode = std::make_shared<dynamics::NeuralOde>(dims_of(spec), dynamics::NeuralOdeConfig{});
-  nn::init_default(*ode, init_gen);
-  auto sde = std::make_shared<dynamics::NeuralSde>(ode, dynamics::NeuralSdeConfig{});
-  sde->init_generator(init_gen);
-  auto agent = small_sac(spec, 9);
-  const auto stats = sde->standardizer();
-  const auto obs = at::normal(0.0, 1.0, {1, spec.obs_dim}, init_gen);
+  const SdeSetup setup(22, 9);
+  const auto& [spec, sde, agent, stats, obs] = setup;
   const int threads_before = at::get_num_threads();
   auto plan_on = [&](int threads, int population, std::uint64_t seed) {
     at::set_num_threads(threads);
