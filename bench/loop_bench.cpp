@@ -4,7 +4,7 @@
 // before the epoch is timed apart (its budget is cut here: 2 model epochs, 20 GAN iterations),
 // since the full round's cost depends on the buffer size and the epoch index; a real run's
 // metrics.csv holds both (time/seconds_per_1000_steps, time/model_seconds).
-//   build/release/bin/bench_loop --benchmark_filter=hopper
+//   build/release/bin/bench_loop --benchmark_filter=hopper     (each method at 1 and 2 LibTorch threads)
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -20,7 +20,7 @@
 
 namespace {
 
-void Loop(benchmark::State& state, const std::string& setting, const std::string& method, int steps) {
+void Loop(benchmark::State& state, const std::string& setting, const std::string& method, int steps, int threads) {
   ndrl::init_logging("warn");
   const auto dir = std::filesystem::temp_directory_path() / ("ndrl_bench_loop_" + std::to_string(::getpid()));
   double loop_s = 0.0, model_s = 0.0;
@@ -29,7 +29,7 @@ void Loop(benchmark::State& state, const std::string& setting, const std::string
     auto config = ndrl::Config::from_file(ndrl::data_path("configs/mujoco/" + setting + "/" + method + ".yaml").string());
     config.apply_overrides({"epochs=1", "epoch_length=" + std::to_string(steps), "eval_episodes=1",
                             "warmup_train_steps=1000", "warmup_val_steps=200", "ode_fit.max_epochs=2",
-                            "wgan.iterations=20", "mbpo.exploration_steps=1000", "threads=1"});
+                            "wgan.iterations=20", "mbpo.exploration_steps=1000", "threads=" + std::to_string(threads)});
     if (setting == "hopper") config.apply_override("env.fluid_density=1");  // the stochastic hopper (spec D1)
     ndrl::experiments::run_experiment(config, dir.string());
     const auto metrics = ndrl::MetricsLog::read(dir / "metrics.csv");
@@ -49,11 +49,12 @@ void register_all() {
   for (const std::string setting : {"hopper", "walker2d"})
     for (const std::string method : {"sac", "ode", "sde", "lode", "lsde", "mbpo"}) {
       const int steps = method == "sac" ? 1000 : method == "mbpo" ? 500 : 200;
-      benchmark::RegisterBenchmark(("BM_Loop/" + setting + "/" + method).c_str(),
-                                   [=](benchmark::State& st) { Loop(st, setting, method, steps); })
-          ->Iterations(1)
-          ->UseManualTime()
-          ->Unit(benchmark::kSecond);
+      for (const int threads : {1, 2})
+        benchmark::RegisterBenchmark(("BM_Loop/" + setting + "/" + method + "/threads:" + std::to_string(threads)).c_str(),
+                                     [=](benchmark::State& st) { Loop(st, setting, method, steps, threads); })
+            ->Iterations(1)
+            ->UseManualTime()
+            ->Unit(benchmark::kSecond);
     }
 }
 
