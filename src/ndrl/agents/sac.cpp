@@ -68,8 +68,7 @@ SacActorImpl::SacActorImpl(int obs_dim, int act_dim, int hidden, double log_std_
 }
 
 SacActorImpl::Output SacActorImpl::forward(const at::Tensor& obs) {
-  if (!torch::GradMode::is_enabled() && obs.dim() == 2 && obs.scalar_type() == torch::kFloat &&
-      nn::fused_inference_enabled()) {
+  if (obs.dim() == 2 && nn::runs_fused(obs)) {
     const auto& trunk = trunk_->layers();
     const std::vector<nn::DenseLayer> layers{
         {trunk[0]->weight, trunk[0]->bias, nn::Activation::relu},
@@ -155,9 +154,15 @@ double Sac::alpha() const { return config_.auto_alpha ? log_alpha_.exp().item<do
 
 at::Tensor Sac::log_alpha() const { return log_alpha_.detach().clone(); }
 
-nn::SquashedSample Sac::sample(const at::Tensor& obs, c10::optional<at::Generator> gen) {
+namespace {
+void require_generator(const c10::optional<at::Generator>& gen) {
   if (!gen.has_value())
     throw Error(ExitCode::failure, "SAC: a stochastic action needs an explicit seeded generator");
+}
+}  // namespace
+
+nn::SquashedSample Sac::sample(const at::Tensor& obs, c10::optional<at::Generator> gen) {
+  require_generator(gen);
   const auto out = actor_->forward(obs);
   return nn::squashed_gaussian_sample(out.mean, out.log_std, gen, dims_.action_scale, dims_.action_bias);
 }
@@ -165,8 +170,7 @@ nn::SquashedSample Sac::sample(const at::Tensor& obs, c10::optional<at::Generato
 at::Tensor Sac::act(const at::Tensor& obs, ActMode mode, c10::optional<at::Generator> gen) {
   torch::NoGradGuard no_grad;
   if (mode == ActMode::stochastic) {
-    if (!gen.has_value())
-      throw Error(ExitCode::failure, "SAC: a stochastic action needs an explicit seeded generator");
+    require_generator(gen);
     const auto out = actor_->forward(obs);
     return nn::squashed_gaussian_action(out.mean, out.log_std, gen, dims_.action_scale, dims_.action_bias);
   }

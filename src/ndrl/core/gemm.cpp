@@ -121,15 +121,18 @@ double measure_gflops(Backend which, int m, int k, int n, double seconds) {
   return 2.0 * m * k * static_cast<double>(n) * rate / 1e9;
 }
 
-double calls_per_second(const std::function<void()>& once, double seconds) {
+double calls_per_second(const std::function<void()>& once, double seconds, double (*clock)()) {
+  auto now = [clock] {
+    return clock ? clock() : std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  };
   once();
-  const auto start = std::chrono::steady_clock::now();
+  const double start = now();
   long reps = 0;
   double elapsed = 0.0;
   do {
     once();
     ++reps;
-    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    elapsed = now() - start;
   } while (elapsed < seconds);
   return static_cast<double>(reps) / elapsed;
 }

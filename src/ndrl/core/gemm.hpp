@@ -40,8 +40,8 @@ std::uint64_t interposed_calls();
 // Rate (GFLOP/s) of an m x k by k x n product on `backend`, timed for `seconds`.
 double measure_gflops(Backend backend, int m, int k, int n, double seconds);
 
-// Calls of `once` per second, after one warm-up call, timed for at least `seconds` (the
-// doctor's rates).
-double calls_per_second(const std::function<void()>& once, double seconds);
+// Calls of `once` per second, after one warm-up call, timed for at least `seconds` of `clock`
+// (seconds; wall time when null): the doctor's rates and the benches' yardstick.
+double calls_per_second(const std::function<void()>& once, double seconds, double (*clock)() = nullptr);
 
 }  // namespace ndrl::gemm

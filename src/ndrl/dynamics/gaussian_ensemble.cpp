@@ -133,7 +133,7 @@ EnsemblePrediction GaussianEnsemble::forward_members(const at::Tensor& scaled, c
   const std::int64_t groups = subset.defined() ? subset.size(0) : members();
   const std::size_t last = weights_.size() - 1;
   const std::int64_t d = output_dim();
-  if (!torch::GradMode::is_enabled() && scaled.scalar_type() == torch::kFloat && nn::fused_inference_enabled()) {
+  if (nn::runs_fused(scaled)) {
     if (fused_.size() != static_cast<std::size_t>(members())) {
       fused_.clear();
       for (std::int64_t m = 0; m < members(); ++m) fused_.push_back(std::make_shared<nn::FusedMlp>());

@@ -34,6 +34,10 @@ bool fused_inference_enabled() {
   return enabled;
 }
 
+bool runs_fused(const at::Tensor& x) {
+  return !at::GradMode::is_enabled() && x.is_cpu() && x.scalar_type() == at::kFloat && fused_inference_enabled();
+}
+
 bool cpu_runs_bf16() {
   static const bool native = dnnl::get_effective_cpu_isa() >= dnnl::cpu_isa::avx512_core_bf16;
   return native;
@@ -260,20 +264,11 @@ double packed_matmul_seconds(std::int64_t m, std::int64_t k, std::int64_t n, Pre
   std::memset(src.get_data_handle(), 0, src_md.get_size());  // zeros: no denormals, no NaNs
   std::memset(weights.get_data_handle(), 0, pd.weights_desc().get_size());
   auto& s = stream();
-  auto once = [&] {
+  const auto once = [&] {
     matmul.execute(s, {{DNNL_ARG_SRC, src}, {DNNL_ARG_WEIGHTS, weights}, {DNNL_ARG_DST, dst}});
     s.wait();
   };
-  once();
-  long reps = 0;
-  const double start = clock();
-  double elapsed = 0;
-  do {
-    once();
-    ++reps;
-    elapsed = clock() - start;
-  } while (elapsed < budget_s);
-  return elapsed / static_cast<double>(reps);
+  return 1.0 / gemm::calls_per_second(once, budget_s, clock);
 }
 
 InferenceScope::InferenceScope(Precision precision) : InferenceScope(precision, g_next_scope.fetch_add(1)) {}

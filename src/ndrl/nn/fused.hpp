@@ -28,6 +28,9 @@ const char* precision_name(Precision p);
 // Whether fused layers run at all: the GEMM backend is oneDNN (core/gemm.hpp; NDRL_GEMM=openblas
 // turns them off along with it) and NDRL_FUSED is not 0.
 bool fused_inference_enabled();
+// Whether a forward on `x` takes the fused path: no gradient is recorded, x is a CPU float32
+// tensor and fused layers are enabled. Every fused network asks this one question.
+bool runs_fused(const at::Tensor& x);
 // Whether oneDNN runs bf16 products natively on this CPU (AVX512_BF16 or newer).
 bool cpu_runs_bf16();
 // Throws BadInput naming `field` when bf16 is asked for where it would not run natively.

@@ -124,8 +124,7 @@ torch::Tensor MlpImpl::forward_folded(torch::Tensor x) {
 }
 
 bool MlpImpl::use_fused(const torch::Tensor& x) const {
-  return !torch::GradMode::is_enabled() && !spec_.layer_norm && x.is_cpu() && x.scalar_type() == torch::kFloat &&
-         x.dim() >= 1 && fused_inference_enabled();
+  return !spec_.layer_norm && x.dim() >= 1 && runs_fused(x);
 }
 
 torch::Tensor MlpImpl::forward_fused(const torch::Tensor& x) {
