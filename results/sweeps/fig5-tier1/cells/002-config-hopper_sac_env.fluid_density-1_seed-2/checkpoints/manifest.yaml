@@ -1,0 +1,4 @@
+epochs_done: 20
+state: state-20.pt
+model_pool: false
+phase: done

@@ -1,0 +1,7 @@
+# MPC over an N-ODE on walker2d-gauss-wind: 100 epochs of 5,000 env steps after a 1,500 + 1,000-step random warm-up;
+# SAC alpha 0.25, K = 1700, H = 10; 25 evaluation episodes every epoch (mujoco-pipeline.md).
+#   ndrl run configs/mujoco/walker2d/ode.yaml seed=0
+experiment: mujoco-planning
+method: ode
+env: {name: walker2d-gauss-wind}
+seed: 0
