@@ -1,9 +1,10 @@
 // The MBPO ensemble's hot paths at hopper sizes (S = 12, A = 3; 7 members of 4 x 200):
 // inference on K = 1,700 and 100,000 rows (one MBPO rollout step), all members or one elite per
 // row, whole or in chunks, and one training step (forward, backward, Adam) at batch 128 and
-// 256. Each benchmark also times the bare batched matrix products of the same shapes
-// (torch::bmm, no bias, activation or autograd) in the same process, and reports its rate
-// against them as `roofline_ratio`. Rates are per CPU second (steadier on a shared machine).
+// 256. Each benchmark reports its rate against the best this CPU reaches at the same shapes as
+// `roofline_ratio`: every product of the pass at the standalone rate of a packed oneDNN float32
+// matmul of its shape, shape-weighted (roofline.hpp). Rates are per CPU second (steadier on a
+// shared machine).
 //
 //   build/release/bin/bench_ensemble --benchmark_counters_tabular=true --benchmark_min_time=2
 //
@@ -14,7 +15,6 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
-#include <functional>
 #include <vector>
 
 #include "ndrl/core/torch_runtime.hpp"
@@ -38,48 +38,26 @@ double macs_per_row() {
   return m;
 }
 
-// Rate (GFLOP/s) of `f`, which does `flops` floating-point operations, run for about `seconds`.
-double measure_rate(const std::function<void()>& f, double flops, double seconds = 1.0) {
-  f();
-  const double start = ndrl::bench::cpu_seconds();
-  long reps = 0;
-  double elapsed = 0.0;
-  do {
-    f();
-    ++reps;
-    elapsed = ndrl::bench::cpu_seconds() - start;
-  } while (elapsed < seconds);
-  return flops * static_cast<double>(reps) / elapsed / 1e9;
-}
-
-// The bare products of a forward pass of `groups` members on `rows` rows each, in chunks of
+// The bound (GFLOP/s) for a forward pass of the members on `rows` rows each, in chunks of
 // `chunk` rows (0 = whole), optionally with the two backward products per layer (dW = X^T dY
-// for every layer, dX = dY W^T for all but the first).
-double bmm_roofline(std::int64_t groups, std::int64_t rows, std::int64_t chunk, bool backward) {
-  torch::NoGradGuard no_grad;
+// for every layer, dX = dY W^T for all but the first): each product at the standalone rate of a
+// packed oneDNN float32 matmul of its shape (roofline.hpp), weighted by its share of the work.
+double onednn_roofline(std::int64_t rows, std::int64_t chunk, bool backward) {
   const std::int64_t piece = chunk > 0 && chunk < rows ? chunk : rows;
-  std::vector<torch::Tensor> x, w, y, dx, dw;
+  double seconds = 0.0, flops = 0.0;
   for (std::size_t l = 0; l + 1 < kWidths.size(); ++l) {
-    x.push_back(torch::randn({groups, piece, kWidths[l]}));
-    w.push_back(torch::randn({groups, kWidths[l], kWidths[l + 1]}) * 0.01);
-    y.push_back(torch::empty({groups, piece, kWidths[l + 1]}));
-    dx.push_back(torch::empty({groups, piece, kWidths[l]}));
-    dw.push_back(torch::empty({groups, kWidths[l], kWidths[l + 1]}));
+    const std::int64_t in = kWidths[l], out = kWidths[l + 1];
+    seconds += ndrl::bench::matmul_seconds(piece, in, out);
+    flops += 2.0 * piece * in * out;
+    if (!backward) continue;
+    seconds += ndrl::bench::matmul_seconds(in, piece, out);
+    flops += 2.0 * piece * in * out;
+    if (l > 0) {
+      seconds += ndrl::bench::matmul_seconds(piece, out, in);
+      flops += 2.0 * piece * in * out;
+    }
   }
-  const std::int64_t pieces = (rows + piece - 1) / piece;
-  double flops = 2.0 * groups * piece * pieces * macs_per_row();
-  if (backward) flops += 2.0 * groups * piece * pieces * (2.0 * macs_per_row() - kWidths[0] * kWidths[1]);
-  return measure_rate(
-      [&] {
-        for (std::int64_t p = 0; p < pieces; ++p)
-          for (std::size_t l = 0; l < x.size(); ++l) {
-            torch::bmm_out(y[l], x[l], w[l]);
-            if (!backward) continue;
-            torch::bmm_out(dw[l], x[l].transpose(1, 2), y[l]);
-            if (l > 0) torch::bmm_out(dx[l], y[l], w[l].transpose(1, 2));
-          }
-      },
-      flops);
+  return flops / seconds / 1e9;  // the same rate for every member and every chunk
 }
 
 GaussianEnsemble make_model(int chunk) {
@@ -93,8 +71,8 @@ void report(benchmark::State& state, double flops_per_iter, double rows_per_iter
   const double iters = static_cast<double>(state.iterations());
   state.counters["transitions/s"] = benchmark::Counter(rows_per_iter * iters, benchmark::Counter::kIsRate);
   state.counters["GFLOP/s"] = benchmark::Counter(flops_per_iter * iters / 1e9, benchmark::Counter::kIsRate);
-  state.counters["bmm_GFLOP/s"] = roofline;
-  // A rate counter is divided by the measured time: GFLOP/s / bmm GFLOP/s.
+  state.counters["bound_GFLOP/s"] = roofline;
+  // A rate counter is divided by the measured time: GFLOP/s / bound GFLOP/s.
   state.counters["roofline_ratio"] = benchmark::Counter(flops_per_iter * iters / 1e9 / roofline, benchmark::Counter::kIsRate);
 }
 
@@ -112,7 +90,7 @@ void BM_PredictAll(benchmark::State& state) {
     benchmark::DoNotOptimize(pred.mean.data_ptr<float>());
   }
   report(state, 2.0 * kMembers * rows * macs_per_row(), static_cast<double>(rows),
-         bmm_roofline(kMembers, rows, chunk, false));
+         onednn_roofline(rows, chunk, false));
 }
 
 // MBPO's rollout step: one uniformly drawn elite per row and a Gaussian draw; only the drawn
@@ -131,7 +109,7 @@ void BM_SampleElite(benchmark::State& state) {
   }
   const std::int64_t per_group = chunk > 0 && chunk < rows ? chunk : rows;
   report(state, 2.0 * rows * macs_per_row(), static_cast<double>(rows),
-         bmm_roofline(5, (per_group + 4) / 5, 0, false));
+         onednn_roofline((per_group + 4) / 5, 0, false));
 }
 
 // args: batch per member
@@ -151,7 +129,7 @@ void BM_TrainStep(benchmark::State& state) {
     trainer.optimizer().step();
   }
   const double flops = 2.0 * kMembers * batch * (3.0 * macs_per_row() - kWidths[0] * kWidths[1]);
-  report(state, flops, static_cast<double>(kMembers * batch), bmm_roofline(kMembers, batch, 0, true));
+  report(state, flops, static_cast<double>(kMembers * batch), onednn_roofline(batch, 0, true));
 }
 
 }  // namespace

@@ -1,10 +1,14 @@
 // End-to-end env steps per second of each mujoco-planning method: one real epoch of the loop
 // (counted env steps with the method's actions, one SAC update per step, MBPO's model rollouts
-// and updates) at the configs' K, H and network sizes, after a short warm-up. The model round
-// before the epoch is timed apart (its budget is cut here: 2 model epochs, 20 GAN iterations),
-// since the full round's cost depends on the buffer size and the epoch index; a real run's
-// metrics.csv holds both (time/seconds_per_1000_steps, time/model_seconds).
-//   build/release/bin/bench_loop --benchmark_filter=hopper     (each method at 1 and 2 LibTorch threads)
+// and updates) at the configs' K, H and network sizes.
+// - BM_Loop/<env>/<method>/threads:N: after a short warm-up, with the model round before the
+//   epoch cut (2 model epochs, 20 GAN iterations) and timed apart: the loop's own cost.
+// - BM_LoopWithRound/hopper/<method>: the config's own warm-up (1,500 + 1,000 steps) and its
+//   full first model round (the fit to early stopping, every GAN iteration, MBPO's ensemble),
+//   1 thread. s_per_1000_steps_with_round spreads that round over the 5,000 steps of a real
+//   epoch. Later rounds fit on a larger buffer and cost more; a real run's metrics.csv holds
+//   each epoch's (time/seconds_per_1000_steps, time/model_seconds).
+//   build/release/bin/bench_loop --benchmark_filter=hopper
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -20,7 +24,8 @@
 
 namespace {
 
-void Loop(benchmark::State& state, const std::string& setting, const std::string& method, int steps, int threads) {
+void Loop(benchmark::State& state, const std::string& setting, const std::string& method, int steps, int threads,
+          bool full_round = false) {
   ndrl::init_logging("warn");
   const auto dir = std::filesystem::temp_directory_path() / ("ndrl_bench_loop_" + std::to_string(::getpid()));
   double loop_s = 0.0, model_s = 0.0;
@@ -28,8 +33,10 @@ void Loop(benchmark::State& state, const std::string& setting, const std::string
     std::filesystem::remove_all(dir);
     auto config = ndrl::Config::from_file(ndrl::data_path("configs/mujoco/" + setting + "/" + method + ".yaml").string());
     config.apply_overrides({"epochs=1", "epoch_length=" + std::to_string(steps), "eval_episodes=1",
-                            "warmup_train_steps=1000", "warmup_val_steps=200", "ode_fit.max_epochs=2",
-                            "wgan.iterations=20", "mbpo.exploration_steps=1000", "threads=" + std::to_string(threads)});
+                            "threads=" + std::to_string(threads)});
+    if (!full_round)
+      config.apply_overrides({"warmup_train_steps=1000", "warmup_val_steps=200", "ode_fit.max_epochs=2",
+                              "wgan.iterations=20", "mbpo.exploration_steps=1000"});
     if (setting == "hopper") config.apply_override("env.fluid_density=1");  // the stochastic hopper (spec D1)
     ndrl::experiments::run_experiment(config, dir.string());
     const auto metrics = ndrl::MetricsLog::read(dir / "metrics.csv");
@@ -43,6 +50,7 @@ void Loop(benchmark::State& state, const std::string& setting, const std::string
   state.counters["env_steps_per_s"] = steps / loop_s;
   state.counters["s_per_1000_steps"] = 1000.0 * loop_s / steps;
   state.counters["model_round_s"] = model_s;
+  if (full_round) state.counters["s_per_1000_steps_with_round"] = 1000.0 * loop_s / steps + model_s / 5.0;
 }
 
 void register_all() {
@@ -56,6 +64,14 @@ void register_all() {
             ->UseManualTime()
             ->Unit(benchmark::kSecond);
     }
+  for (const std::string method : {"sac", "ode", "sde", "lsde", "mbpo"}) {
+    const int steps = method == "sac" ? 1000 : method == "mbpo" ? 500 : 200;
+    benchmark::RegisterBenchmark(("BM_LoopWithRound/hopper/" + method).c_str(),
+                                 [=](benchmark::State& st) { Loop(st, "hopper", method, steps, 1, true); })
+        ->Iterations(1)
+        ->UseManualTime()
+        ->Unit(benchmark::kSecond);
+  }
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/metrics.hpp"
 #include "ndrl/envs/registry.hpp"
+#include "ndrl/nn/fused.hpp"
 #include "ndrl/nn/init.hpp"
 
 namespace ndrl::agents {
@@ -231,6 +232,34 @@ SampleByHand sample_by_hand(const ActorOut& o, const at::Tensor& eps, double sca
   const auto t = torch::tanh(u);
   const auto normal = -0.5 * ((u - o.mean) / o.log_std.exp()).square() - o.log_std - 0.5 * std::log(2 * M_PI);
   return {t * scale + bias, (normal - torch::log(scale * (1 - t.square()) + 1e-6)).sum(1, true)};
+}
+
+// Without gradients (the planner's terminal values, the SAC targets) the twin critic runs as two
+// fused three-layer chains: each Q and min(Q1, Q2) equal the networks written out in double, at
+// the planner's K = 1700, at one row, and on an expanded (stride-0) observation.
+TEST(Sac, CriticWithoutGradientsEqualsTheNetworksWrittenOut) {
+  const int S = 12, A = 3;
+  Sac sac(SacDims{S, A, 1.0, 0.0}, SacConfig::mujoco("hopper"), 7);
+  auto gen = nn::make_generator(8);
+  torch::NoGradGuard no_grad;
+  for (const std::int64_t batch : {std::int64_t{1700}, std::int64_t{1}}) {
+    SCOPED_TRACE(batch);
+    const auto obs = at::normal(0.0, 1.0, {batch, S}, gen), act = at::rand({batch, A}, gen) * 2 - 1;
+    if (nn::fused_inference_enabled()) EXPECT_TRUE(nn::runs_fused(obs));
+    const auto q = sac.critic()->forward(obs, act);  // [2, B, 1]
+    const auto q1 = q_by_hand(sac.critic(), 0, obs, act), q2 = q_by_hand(sac.critic(), 1, obs, act);
+    EXPECT_TRUE(torch::allclose(d(q[0]), q1, 1e-4, 1e-4));
+    EXPECT_TRUE(torch::allclose(d(q[1]), q2, 1e-4, 1e-4));
+    EXPECT_TRUE(torch::allclose(d(sac.q_min(obs, act)), torch::min(q1, q2), 1e-4, 1e-4));
+    // The test can fail: the two networks differ.
+    EXPECT_FALSE(torch::allclose(q1, q2, 1e-3, 1e-3));
+  }
+  const auto one = at::normal(0.0, 1.0, {1, S}, gen), acts = at::rand({64, A}, gen) * 2 - 1;
+  const auto expanded = one.expand({64, S});
+  EXPECT_TRUE(torch::allclose(d(sac.q_min(expanded, acts)),
+                              torch::min(q_by_hand(sac.critic(), 0, expanded.contiguous(), acts),
+                                         q_by_hand(sac.critic(), 1, expanded.contiguous(), acts)),
+                              1e-4, 1e-4));
 }
 
 TEST(Sac, UpdateEqualsAnIndependentComputationOfTargetsAndLosses) {

@@ -14,6 +14,7 @@
 #include "ndrl/dynamics/latent_ode.hpp"
 #include "ndrl/dynamics/latent_sde.hpp"
 #include "ndrl/dynamics/neural_ode.hpp"
+#include "ndrl/nn/fused.hpp"
 #include "ndrl/nn/init.hpp"
 #include "ndrl/nn/mlp.hpp"
 #include "ndrl/train/elbo.hpp"
@@ -117,6 +118,39 @@ TEST(LatentModels, StepInputOrdersAreActionLatentObsAndActionObsLatent) {
     EXPECT_FALSE(torch::equal(g_at(slot == 0 ? 1.5f : 0.3f, slot == 1 ? 1.5f : 0.3f, slot == 2 ? 1.5f : 0.3f), base));
     EXPECT_TRUE(torch::equal(g_at(slot == 0 ? 0.3f : 1.5f, slot == 1 ? 0.3f : 1.5f, slot == 2 ? 0.3f : 1.5f), base));
     w0.copy_(saved);
+  }
+}
+
+// The planner's steps (no gradients, K = 1700 and a single row, hopper's sizes) run the transform,
+// the field, g and both emissions as fused layers; LibTorch's own layers (gradients on) compute the
+// same steps up to float32 reassociation.
+TEST(LatentModels, StepsWithoutGradientsEqualLibTorchLayers) {
+  const ModelDims dims{12, 3, 0.05};
+  auto lode = make_lode(dims, LatentOdeConfig{}, 50);
+  auto lsde = make_lsde(lode, LatentSdeConfig{}, 51);
+  auto data_gen = nn::make_generator(52);
+  for (const std::int64_t batch : {std::int64_t{1700}, std::int64_t{1}}) {
+    SCOPED_TRACE(batch);
+    const auto obs = randn({batch, 12}, data_gen), act = randn({batch, 3}, data_gen);
+    const auto z = randn({batch, LatentOdeConfig{}.latent_dim}, data_gen);
+    std::vector<ModelState> reference;  // L-ODE step, L-SDE step without and with noise
+    for (int k = 0; k < 3; ++k) {
+      auto gen = nn::make_generator(53);
+      auto& model = k == 0 ? static_cast<dynamics::TransitionModel&>(*lode) : *lsde;
+      reference.push_back(model.step({obs, z}, act, k == 2 ? c10::optional<at::Generator>(gen) : c10::nullopt));
+    }
+    torch::NoGradGuard no_grad;
+    if (nn::fused_inference_enabled()) EXPECT_TRUE(nn::runs_fused(obs));
+    for (int k = 0; k < 3; ++k) {
+      SCOPED_TRACE(k);
+      auto gen = nn::make_generator(53);
+      auto& model = k == 0 ? static_cast<dynamics::TransitionModel&>(*lode) : *lsde;
+      const auto got = model.step({obs, z}, act, k == 2 ? c10::optional<at::Generator>(gen) : c10::nullopt);
+      EXPECT_TRUE(torch::allclose(got.latent, reference[k].latent.detach(), 1e-4, 1e-5));
+      EXPECT_TRUE(torch::allclose(got.obs, reference[k].obs.detach(), 1e-4, 1e-5));
+    }
+    // The test can fail: the noisy L-SDE step is not the noiseless one.
+    EXPECT_FALSE(torch::allclose(reference[2].latent, reference[1].latent, 1e-4, 1e-5));
   }
 }
 

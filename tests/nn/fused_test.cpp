@@ -120,6 +120,39 @@ TEST_F(Fused, RepacksOnEveryWeightChangeAndOnlyThen) {
   EXPECT_EQ(fused.packs(), 3);
 }
 
+// New values of the same shapes (an optimiser step) are repacked into the plans of every batch
+// size at once, also when those were made inside an InferenceMode (a plan) and the new weights
+// come outside it (a SAC update); new shapes start over.
+TEST_F(Fused, NewWeightsReachEveryBatchSizeAcrossInferenceModes) {
+  auto layers = random_layers({6, 40, 40, 2}, Activation::relu, Activation::none, 20);
+  FusedMlp fused;
+  const auto x8 = at::normal(0.0, 1.0, {8, 6}, make_generator(21)), x3 = at::normal(0.0, 1.0, {3, 6}, make_generator(22));
+  {
+    c10::InferenceMode inference;
+    fused.forward(layers, x8);
+    fused.forward(layers, x3);
+  }
+  EXPECT_EQ(fused.packs(), 1);
+  const auto fresh = random_layers({6, 40, 40, 2}, Activation::relu, Activation::none, 23);
+  {
+    torch::NoGradGuard no_grad;
+    for (std::size_t i = 0; i < layers.size(); ++i) {
+      layers[i].weight.copy_(fresh[i].weight);
+      layers[i].bias.copy_(fresh[i].bias);
+    }
+    EXPECT_LT(relative_error(fused.forward(layers, x8), reference(layers, x8)), 2e-5);
+    EXPECT_LT(relative_error(fused.forward(layers, x3), reference(layers, x3)), 2e-5);
+    EXPECT_EQ(fused.packs(), 2);
+  }
+  {
+    c10::InferenceMode inference;
+    EXPECT_LT(relative_error(fused.forward(layers, x3), reference(layers, x3)), 2e-5);
+  }
+  const auto wider = random_layers({6, 50, 2}, Activation::tanh, Activation::none, 24);
+  EXPECT_LT(relative_error(fused.forward(wider, x8), reference(wider, x8)), 2e-5);
+  EXPECT_EQ(fused.packs(), 3);
+}
+
 TEST_F(Fused, Bf16StaysWithinBf16RoundingAndOnlyInsideABf16Scope) {
   if (!cpu_runs_bf16()) GTEST_SKIP() << "no native bf16 on this CPU";
   const auto layers = random_layers({12, 256, 256, 3}, Activation::relu, Activation::none, 9);

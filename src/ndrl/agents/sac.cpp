@@ -82,7 +82,8 @@ SacActorImpl::Output SacActorImpl::forward(const at::Tensor& obs) {
   return {mean_->forward(h), torch::clamp(log_std_->forward(h), log_std_min_, log_std_max_)};
 }
 
-TwinQImpl::TwinQImpl(int obs_dim, int act_dim, int hidden) {
+TwinQImpl::TwinQImpl(int obs_dim, int act_dim, int hidden)
+    : fused_{std::make_shared<nn::FusedMlp>(), std::make_shared<nn::FusedMlp>()} {
   const std::vector<std::int64_t> widths{obs_dim + act_dim, hidden, hidden, 1};
   for (std::size_t l = 0; l + 1 < widths.size(); ++l) {
     weights_.push_back(register_parameter("weight" + std::to_string(l), torch::empty({2, widths[l], widths[l + 1]})));
@@ -100,8 +101,19 @@ void TwinQImpl::reset_parameters(at::Generator& gen) {
   }
 }
 
+bool TwinQImpl::use_fused(const at::Tensor& obs) const { return obs.dim() == 2 && nn::runs_fused(obs); }
+
+at::Tensor TwinQImpl::fused_q(int k, const at::Tensor& x) {
+  std::vector<nn::DenseLayer> layers;
+  const std::size_t last = weights_.size() - 1;
+  for (std::size_t l = 0; l <= last; ++l)
+    layers.push_back({weights_[l][k], biases_[l][k][0], l < last ? nn::Activation::relu : nn::Activation::none, true});
+  return fused_[k]->forward(layers, x);  // [B, 1]
+}
+
 at::Tensor TwinQImpl::forward(const at::Tensor& obs, const at::Tensor& action) {
   const auto x = torch::cat({obs, action}, -1);  // [B, S + A]
+  if (use_fused(obs)) return torch::stack({fused_q(0, x), fused_q(1, x)});
   auto h = x.unsqueeze(0).expand({2, x.size(0), x.size(1)});
   const std::size_t last = weights_.size() - 1;
   for (std::size_t l = 0; l <= last; ++l) {
@@ -112,6 +124,10 @@ at::Tensor TwinQImpl::forward(const at::Tensor& obs, const at::Tensor& action) {
 }
 
 at::Tensor TwinQImpl::min_q(const at::Tensor& obs, const at::Tensor& action) {
+  if (use_fused(obs)) {
+    const auto x = torch::cat({obs, action}, -1);
+    return torch::min(fused_q(0, x), fused_q(1, x));
+  }
   const auto q = forward(obs, action);
   return torch::min(q[0], q[1]);
 }

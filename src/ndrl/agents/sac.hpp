@@ -123,7 +123,12 @@ class TwinQImpl : public torch::nn::Module {
   const std::vector<at::Tensor>& biases() const { return biases_; }
 
  private:
+  // Without gradients, for 2-D inputs: each network's three layers fused, [in, out] weights as
+  // they are stored (the planner's terminal values, the SAC targets).
+  at::Tensor fused_q(int k, const at::Tensor& x);
+  bool use_fused(const at::Tensor& obs) const;
   std::vector<at::Tensor> weights_, biases_;
+  std::shared_ptr<nn::FusedMlp> fused_[2];
 };
 TORCH_MODULE(TwinQ);
 

@@ -6,6 +6,7 @@
 
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
+#include "ndrl/nn/fused.hpp"
 
 namespace ndrl::dynamics {
 
@@ -23,7 +24,11 @@ void LatentOdeConfig::validate(const std::string& prefix) const {
 }
 
 LatentOde::LatentOde(ModelDims dims, const LatentOdeConfig& config)
-    : TransitionModel(dims), config_(config), solver_(parse_solver(config.solver, "model.lode.solver")) {
+    : TransitionModel(dims),
+      config_(config),
+      solver_(parse_solver(config.solver, "model.lode.solver")),
+      fused_transform_(std::make_shared<nn::FusedMlp>()),
+      fused_emission_(std::make_shared<nn::FusedMlp>()) {
   config_.validate("model.lode");
   const int S = dims.obs_dim, A = dims.act_dim, L = config_.latent_dim;
   encoder_ = register_module(
@@ -49,12 +54,12 @@ std::pair<at::Tensor, at::Tensor> LatentOde::encode(const at::Tensor& obs, const
 }
 
 at::Tensor LatentOde::transition(const at::Tensor& action, const at::Tensor& latent, const at::Tensor& obs) {
-  const auto z_tilde = transform_->forward(torch::cat({action, latent, obs}, -1));
+  const auto z_tilde = nn::linear(*fused_transform_, transform_, torch::cat({action, latent, obs}, -1));
   return ode_integrate(
       solver_, [&](const at::Tensor& z) { return field_->forward(z); }, z_tilde, dims().dt_s, config_.substeps);
 }
 
-at::Tensor LatentOde::emit(const at::Tensor& latent) { return emission_->forward(latent); }
+at::Tensor LatentOde::emit(const at::Tensor& latent) { return nn::linear(*fused_emission_, emission_, latent); }
 
 ModelState LatentOde::init(const at::Tensor& obs, c10::optional<at::Generator> gen) {
   const std::vector<std::int64_t> shape{obs.size(0), config_.latent_dim};

@@ -81,6 +81,8 @@ class LatentOde : public TransitionModel {
   torch::nn::Linear transform_{nullptr};
   nn::Mlp field_{nullptr};
   torch::nn::Linear emission_{nullptr};
+  // Without gradients: the transform and the emission as fused, packed layers (nn/fused.hpp).
+  std::shared_ptr<nn::FusedMlp> fused_transform_, fused_emission_;
 };
 
 }  // namespace ndrl::dynamics

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "ndrl/core/config.hpp"
+#include "ndrl/nn/fused.hpp"
 #include "ndrl/nn/init.hpp"
 
 namespace ndrl::dynamics {
@@ -18,7 +19,10 @@ void LatentSdeConfig::validate(const std::string& prefix) const {
 }
 
 LatentSde::LatentSde(std::shared_ptr<LatentOde> drift, const LatentSdeConfig& config)
-    : TransitionModel(drift->dims()), config_(config), drift_(std::move(drift)) {
+    : TransitionModel(drift->dims()),
+      config_(config),
+      drift_(std::move(drift)),
+      fused_emission_(std::make_shared<nn::FusedMlp>()) {
   config_.validate("model.lsde");
   const int S = dims().obs_dim, A = dims().act_dim, L = drift_->latent_dim();
   register_module("drift", drift_);
@@ -36,7 +40,7 @@ at::Tensor LatentSde::diffusion(const at::Tensor& action, const at::Tensor& obs,
   return diffusion_->forward(torch::cat({action, obs, latent}, -1));
 }
 
-at::Tensor LatentSde::emit(const at::Tensor& latent) { return emission_->forward(latent); }
+at::Tensor LatentSde::emit(const at::Tensor& latent) { return nn::linear(*fused_emission_, emission_, latent); }
 
 ModelState LatentSde::step(const ModelState& state, const at::Tensor& action, c10::optional<at::Generator> gen) {
   if (!state.latent.defined())

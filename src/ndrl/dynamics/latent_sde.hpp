@@ -64,6 +64,7 @@ class LatentSde : public TransitionModel {
   std::shared_ptr<LatentOde> drift_;
   nn::Mlp diffusion_{nullptr};
   torch::nn::Linear emission_{nullptr};
+  std::shared_ptr<nn::FusedMlp> fused_emission_;  // E_sigma without gradients (nn/fused.hpp)
   at::Tensor clip_low_, clip_high_;
 };
 

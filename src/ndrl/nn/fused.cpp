@@ -2,6 +2,7 @@
 
 #include <ATen/ATen.h>
 #include <ATen/Parallel.h>
+#include <c10/core/InferenceMode.h>
 #include <dnnl.hpp>
 
 #include <atomic>
@@ -89,6 +90,8 @@ bool same_bytes(const at::Tensor& a, const at::Tensor& b) {
 struct LayerPlan {
   dnnl::matmul matmul;
   dnnl::memory weights;  // packed, owned by oneDNN
+  dnnl::memory user_weights;  // over the float32 copy of the weights
+  dnnl::reorder pack;         // user_weights -> weights
   dnnl::memory bias;     // float32 [1, out], over the packed copy's bias
   dnnl::memory src, dst; // handles set per call
   at::Tensor out;        // intermediate output (every layer but the last)
@@ -125,6 +128,34 @@ struct FusedMlp::Impl {
           !same_bytes(layers[i].bias, biases[i]))
         return false;
     return true;
+  }
+
+  // Same layer count, shapes, activations and layouts: the plans (primitives and buffers) stay.
+  bool same_structure(const std::vector<DenseLayer>& layers) const {
+    if (layers.size() != weights.size()) return false;
+    for (std::size_t i = 0; i < layers.size(); ++i)
+      if (layers[i].activation != activations[i] || layers[i].in_out != in_out[i] ||
+          layers[i].weight.sizes() != weights[i].sizes() || layers[i].bias.sizes() != biases[i].sizes() ||
+          layers[i].weight.scalar_type() != at::kFloat || layers[i].bias.scalar_type() != at::kFloat)
+        return false;
+    return true;
+  }
+
+  // New weights of the same structure (every optimiser step of a network used without gradients
+  // in training, such as the SAC target critic): copied in place and repacked into every plan's
+  // packed weights, without building any primitive anew.
+  void refresh(const std::vector<DenseLayer>& layers) {
+    // The copies may have been made inside an InferenceMode (a plan): then only there may they
+    // be written.
+    c10::InferenceMode inference;
+    for (std::size_t i = 0; i < layers.size(); ++i) {
+      weights[i].copy_(layers[i].weight.detach());
+      biases[i].copy_(layers[i].bias.detach());
+    }
+    for (auto& [key, plan] : plans)
+      for (auto& layer : plan.layers) layer.pack.execute(stream(), layer.user_weights, layer.weights);
+    stream().wait();
+    ++packs;
   }
 
   void copy(const std::vector<DenseLayer>& layers) {
@@ -169,9 +200,10 @@ struct FusedMlp::Impl {
       LayerPlan layer;
       layer.matmul = dnnl::matmul(pd);
       // The user's weight [out, in] row-major is [in, out] with strides (1, in): tag ba.
-      dnnl::memory user_weights({{in, out}, dt::f32, in_out[i] ? tag::ab : tag::ba}, engine(), weights[i].data_ptr());
+      layer.user_weights = dnnl::memory({{in, out}, dt::f32, in_out[i] ? tag::ab : tag::ba}, engine(), weights[i].data_ptr());
       layer.weights = dnnl::memory(pd.weights_desc(), engine());
-      dnnl::reorder(user_weights, layer.weights).execute(stream(), user_weights, layer.weights);
+      layer.pack = dnnl::reorder(layer.user_weights, layer.weights);
+      layer.pack.execute(stream(), layer.user_weights, layer.weights);
       layer.bias = dnnl::memory(bias_md, engine(), biases[i].data_ptr());
       layer.src = dnnl::memory(src_md, engine(), DNNL_MEMORY_NONE);
       layer.dst = dnnl::memory(dst_md, engine(), DNNL_MEMORY_NONE);
@@ -209,7 +241,13 @@ at::Tensor FusedMlp::forward(const std::vector<DenseLayer>& layers, const at::Te
     std::lock_guard<std::mutex> lock(im.mutex);
     const std::uint64_t scope = InferenceScope::id();
     if (scope == 0 || scope != im.verified_scope) {
-      if (!im.fresh(layers)) im.copy(layers);
+      if (!im.fresh(layers)) {
+        // Not inside a parallel region, where another worker may be running on a plan.
+        if (im.same_structure(layers) && !at::in_parallel_region())
+          im.refresh(layers);
+        else
+          im.copy(layers);
+      }
       im.verified_scope = scope;
     }
     if (x.dim() != 2 || x.size(1) != im.in_of(0) || x.scalar_type() != at::kFloat)
@@ -252,6 +290,11 @@ at::Tensor FusedMlp::forward(const std::vector<DenseLayer>& layers, const at::Te
   }
   s.wait();
   return out;
+}
+
+at::Tensor linear(FusedMlp& fused, torch::nn::Linear& layer, const at::Tensor& x) {
+  if (x.dim() == 2 && runs_fused(x)) return fused.forward({{layer->weight, layer->bias, Activation::none}}, x);
+  return layer->forward(x);
 }
 
 double packed_matmul_seconds(std::int64_t m, std::int64_t k, std::int64_t n, Precision precision,

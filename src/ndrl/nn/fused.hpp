@@ -88,6 +88,10 @@ class FusedMlp {
   std::unique_ptr<Impl> impl_;
 };
 
+// y = x W^T + b of one LibTorch Linear layer: through `fused` (packed once per weight change,
+// bias fused) where runs_fused(x) and x is [M, in]; LibTorch's own forward otherwise (training).
+at::Tensor linear(FusedMlp& fused, torch::nn::Linear& layer, const at::Tensor& x);
+
 // Seconds per [m, k] x [k, n] product as one oneDNN matmul primitive with packed weights and no
 // post-ops, at `precision` (bf16 inputs, float32 output): the best rate this library reaches at
 // that shape, the yardstick of the benches. `clock` gives seconds (wall or CPU time); the product
