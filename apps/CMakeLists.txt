@@ -1,5 +1,5 @@
 add_executable(ndrl ndrl.cpp)
-target_link_libraries(ndrl PRIVATE ndrl_torch CLI11::CLI11)
+target_link_libraries(ndrl PRIVATE ndrl_torch ndrl_sweep CLI11::CLI11)
 target_precompile_headers(ndrl REUSE_FROM ndrl_torch)
 target_compile_options(ndrl PRIVATE ${NDRL_WARNINGS})
 # The commit every run directory records (provenance.csv); "-dirty" when the tree had changes.

@@ -24,8 +24,11 @@
 #include "ndrl/envs/rollout.hpp"
 #include "ndrl/experiments/fit_model.hpp"
 #include "ndrl/experiments/registry.hpp"
-#include "ndrl/experiments/sweep.hpp"
-#include "ndrl/experiments/sweep_aggregate.hpp"
+#include "ndrl/sweep/aggregate.hpp"
+#include "ndrl/sweep/directory.hpp"
+#include "ndrl/sweep/local.hpp"
+#include "ndrl/sweep/slurm.hpp"
+#include "ndrl/sweep/status.hpp"
 #include "ndrl/nn/fused.hpp"
 
 namespace {
@@ -253,13 +256,13 @@ std::string run_experiment_name(const std::filesystem::path& dir) {
 // each experiment's own figures and claims over the sweep's finished cells (its seeds together)
 // in figures/<experiment>/, as `ndrl plot CELL_DIR...` would draw them.
 int plot_sweep(const std::string& dir, const std::string& out) {
-  const auto sweep = experiments::load_sweep(dir);
-  experiments::aggregate_sweep(sweep);
+  const auto sweep = ndrl::sweep::load_sweep(dir);
+  ndrl::sweep::aggregate_sweep(sweep);
   if (const int rc = run_plot_script("sweep", {dir}, out); rc != 0) return rc;
   std::map<std::string, std::vector<std::string>> done;  // experiment -> finished cell dirs
   for (const auto& cell : sweep.cells) {
     const auto cell_dir = sweep.cell_dir(cell);
-    if (experiments::read_cell_status(cell_dir).state == experiments::CellState::done)
+    if (ndrl::sweep::read_cell_status(cell_dir).state == ndrl::sweep::CellState::done)
       done[run_experiment_name(cell_dir)].push_back(cell_dir.string());
   }
   const std::filesystem::path figures = out.empty() ? sweep.dir / "figures" : std::filesystem::path(out);
@@ -273,7 +276,7 @@ int plot_sweep(const std::string& dir, const std::string& out) {
 
 int cmd_plot(const std::vector<std::string>& run_dirs, const std::string& out) {
   if (!out.empty()) require_writable_dir("--out", out);
-  if (run_dirs.size() == 1 && experiments::is_sweep_dir(run_dirs[0])) return plot_sweep(run_dirs[0], out);
+  if (run_dirs.size() == 1 && ndrl::sweep::is_sweep_dir(run_dirs[0])) return plot_sweep(run_dirs[0], out);
   std::string experiment;
   for (const auto& dir : run_dirs) {
     const std::string name = run_experiment_name(dir);
@@ -299,7 +302,7 @@ struct SweepArgs {
 // runs/sweeps/<name> (the one `ndrl sweep FILE` without --out uses).
 std::filesystem::path sweep_dir_of(const std::string& arg) {
   if (!std::filesystem::is_regular_file(arg)) return arg;
-  const auto dir = experiments::default_sweep_dir(experiments::read_sweep_file(arg));
+  const auto dir = ndrl::sweep::default_sweep_dir(ndrl::sweep::read_sweep_file(arg));
   if (!std::filesystem::exists(dir / "sweep.yaml"))
     throw BadInput("sweep status: '" + arg + "' has no sweep directory at its default '" + dir.string() +
                    "' (not run yet, or run with --out: give that directory)");
@@ -308,13 +311,15 @@ std::filesystem::path sweep_dir_of(const std::string& arg) {
 
 int cmd_sweep(const SweepArgs& args, const std::string& log_level) {
   if (args.file.empty()) throw BadInput("sweep: give a sweep file (ndrl sweep SWEEP.yaml), or `ndrl sweep status DIR`");
-  const auto spec = experiments::read_sweep_file(args.file);
+  const auto spec = ndrl::sweep::read_sweep_file(args.file);
   const bool create = !(args.dry_run && args.launcher == "local");
   // A bad --cells exits 2 before the sweep directory is made.
-  experiments::parse_cell_selection(args.cells, static_cast<int>(experiments::expand_sweep(spec).size()));
-  const auto sweep = experiments::open_sweep(spec, args.out, create);
-  if (args.launcher == "slurm") return experiments::submit_sweep_slurm(sweep, {log_level, args.dry_run, args.cells});
-  return experiments::run_sweep_local(sweep, {args.jobs, log_level, args.dry_run, args.cells});
+  ndrl::sweep::parse_cell_selection(args.cells, static_cast<int>(ndrl::sweep::expand_sweep(spec).size()));
+  // Each cell's config is checked as `ndrl run` would check it, before the sweep begins.
+  const auto check = [](const Config& config) { experiments::prepare_experiment(config, "unused"); };
+  const auto sweep = ndrl::sweep::open_sweep(spec, args.out, create, check);
+  if (args.launcher == "slurm") return ndrl::sweep::submit_sweep_slurm(sweep, {log_level, args.dry_run, args.cells});
+  return ndrl::sweep::run_sweep_local(sweep, {args.jobs, log_level, args.dry_run, args.cells});
 }
 
 }  // namespace
@@ -453,9 +458,9 @@ int main(int argc, char** argv) {
     if (*fit_cmd) return cmd_fit_model(fit);
     if (*run_cmd) return cmd_run(run_config, run_out, run_overrides);
     if (*plot_cmd) return cmd_plot(plot_dirs, plot_out);
-    if (*sweep_status_cmd) return experiments::print_sweep_status(experiments::load_sweep(sweep_dir_of(sweep.dir)));
+    if (*sweep_status_cmd) return ndrl::sweep::print_sweep_status(ndrl::sweep::load_sweep(sweep_dir_of(sweep.dir)));
     if (*sweep_cell_cmd)
-      return experiments::run_sweep_cell(experiments::load_sweep(sweep.dir), sweep.cell, threads, log_level);
+      return ndrl::sweep::run_sweep_cell(ndrl::sweep::load_sweep(sweep.dir), sweep.cell, threads, log_level);
     if (*sweep_cmd) return cmd_sweep(sweep, log_level);
     if (*sample_cmd) {
       sample.actions_csv = sample_actions;

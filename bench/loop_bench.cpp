@@ -4,9 +4,9 @@
 // - BM_Loop/<env>/<method>/threads:N: after a short warm-up, with the model round before the
 //   epoch cut (2 model epochs, 20 GAN iterations) and timed apart: the loop's own cost.
 // - BM_LoopWithRound/hopper/<method>: the config's own warm-up (1,500 + 1,000 steps) and its
-//   full first model round (the fit to early stopping, every GAN iteration, MBPO's ensemble),
-//   1 thread. s_per_1000_steps_with_round spreads that round over the 5,000 steps of a real
-//   epoch. Later rounds fit on a larger buffer and cost more; a real run's metrics.csv holds
+//   full first model round (the fit to early stopping, every GAN iteration; MBPO's ensemble
+//   refits every 250 steps of the epoch), 1 thread. s_per_1000_steps_with_round spreads a
+//   planner's round over the 5,000 steps of a real epoch, and counts MBPO's refits as they come. Later rounds fit on a larger buffer and cost more; a real run's metrics.csv holds
 //   each epoch's (time/seconds_per_1000_steps, time/model_seconds).
 //   build/release/bin/bench_loop --benchmark_filter=hopper
 #include <benchmark/benchmark.h>
@@ -50,7 +50,11 @@ void Loop(benchmark::State& state, const std::string& setting, const std::string
   state.counters["env_steps_per_s"] = steps / loop_s;
   state.counters["s_per_1000_steps"] = 1000.0 * loop_s / steps;
   state.counters["model_round_s"] = model_s;
-  if (full_round) state.counters["s_per_1000_steps_with_round"] = 1000.0 * loop_s / steps + model_s / 5.0;
+  // The planners fit once per epoch (5,000 steps in a real run); MBPO refits its ensemble every
+  // mbpo.retrain_every steps inside the epoch, so its model time grows with the epoch's length.
+  if (full_round)
+    state.counters["s_per_1000_steps_with_round"] =
+        method == "mbpo" ? 1000.0 * (loop_s + model_s) / steps : 1000.0 * loop_s / steps + model_s / 5.0;
 }
 
 void register_all() {

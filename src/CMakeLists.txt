@@ -1,4 +1,4 @@
-# Libraries, one way down: core <- envs <- (torch-facing) ndrl_torch.
+# Libraries, one way down: core <- envs <- (torch-facing) ndrl_torch; core <- sweep.
 # The torch header is the build's cost driver (20-28 s per unit), so only ndrl_torch sees it,
 # through one precompiled header.
 
@@ -27,6 +27,13 @@ add_library(ndrl_envs STATIC
   ndrl/envs/rollout.cpp)
 target_link_libraries(ndrl_envs PUBLIC ndrl_core mujoco::mujoco)
 target_compile_options(ndrl_envs PRIVATE ${NDRL_WARNINGS})
+
+# Sweeps: grid files, the sweep directory, the local and Slurm launchers, status and the
+# summary across seeds. No LibTorch: it starts `ndrl run` processes and reads their files.
+file(GLOB NDRL_SWEEP_SOURCES CONFIGURE_DEPENDS ndrl/sweep/*.cpp)
+add_library(ndrl_sweep STATIC ${NDRL_SWEEP_SOURCES})
+target_link_libraries(ndrl_sweep PUBLIC ndrl_core)
+target_compile_options(ndrl_sweep PRIVATE ${NDRL_WARNINGS})
 
 # Every torch-facing folder: new files join by being there (CONFIGURE_DEPENDS re-globs).
 file(GLOB NDRL_TORCH_SOURCES CONFIGURE_DEPENDS

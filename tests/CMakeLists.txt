@@ -18,13 +18,13 @@ add_dependencies(ndrl_unit_tests ndrl_data)
 gtest_discover_tests(ndrl_unit_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB NDRL_TORCH_TEST_SOURCES CONFIGURE_DEPENDS
-  nn/*_test.cpp dynamics/*_test.cpp train/*_test.cpp agents/*_test.cpp experiments/*_test.cpp)
+  nn/*_test.cpp dynamics/*_test.cpp train/*_test.cpp agents/*_test.cpp experiments/*_test.cpp sweep/*_test.cpp)
 add_executable(ndrl_torch_tests
   torch_test_main.cpp
   core/gemm_test.cpp
   envs/task_fns_test.cpp
   ${NDRL_TORCH_TEST_SOURCES})
-target_link_libraries(ndrl_torch_tests PRIVATE ndrl_torch GTest::gtest)
+target_link_libraries(ndrl_torch_tests PRIVATE ndrl_torch ndrl_sweep GTest::gtest)
 target_precompile_headers(ndrl_torch_tests REUSE_FROM ndrl_torch)
 add_dependencies(ndrl_torch_tests ndrl_data)
 gtest_discover_tests(ndrl_torch_tests DISCOVERY_TIMEOUT 120)

@@ -55,7 +55,38 @@ struct SpawnSetup {
   SpawnSetup& operator=(const SpawnSetup&) = delete;
 };
 
+// posix_spawn's attributes, destroyed however the spawn ends.
+struct SpawnAttributes {
+  posix_spawnattr_t attr;
+  SpawnAttributes() { posix_spawnattr_init(&attr); }
+  ~SpawnAttributes() { posix_spawnattr_destroy(&attr); }
+  SpawnAttributes(const SpawnAttributes&) = delete;
+  SpawnAttributes& operator=(const SpawnAttributes&) = delete;
+};
+
 }  // namespace
+
+pid_t spawn_logged(const std::vector<std::string>& argv, const fs::path& log, bool new_group) {
+  if (argv.empty()) throw Error(ExitCode::failure, "spawn_logged: no program given");
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  Fd out;
+  out.fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (out.fd < 0) throw Error(ExitCode::failure, "cannot open '" + log.string() + "': " + std::strerror(errno));
+  SpawnSetup setup;
+  posix_spawn_file_actions_adddup2(&setup.actions, out.fd, STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&setup.actions, out.fd, STDERR_FILENO);
+  SpawnAttributes attributes;
+  if (new_group) {
+    posix_spawnattr_setflags(&attributes.attr, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attributes.attr, 0);  // a group of its own, led by the child
+  }
+  pid_t pid = 0;
+  const int spawn_error = ::posix_spawn(&pid, argv[0].c_str(), &setup.actions, &attributes.attr, args.data(), environ);
+  if (spawn_error != 0) throw Error(ExitCode::failure, "cannot run '" + argv[0] + "': " + std::strerror(spawn_error));
+  return pid;
+}
 
 ProcessResult run_process(const std::vector<std::string>& argv, bool capture) {
   if (argv.empty()) throw Error(ExitCode::failure, "run_process: no program given");

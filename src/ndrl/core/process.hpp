@@ -3,6 +3,8 @@
 // `$( )` or a newline is data, never a command.
 #pragma once
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -20,6 +22,14 @@ struct ProcessResult {
 // without, they are this process's (flushed first, so what was printed before comes first).
 // Throws Error (failure) naming the program when it cannot be started (not found, not executable).
 ProcessResult run_process(const std::vector<std::string>& argv, bool capture = false);
+
+// Starts argv[0] (a path) with argv[1...] and returns at once with its pid (the caller waits):
+// its stdout and stderr are appended to `log`, and its other descriptors are this process's
+// (those without close-on-exec, such as a held lock). With `new_group` it leads a process group
+// of its own from its first instruction on, so that a stop sent to the group reaches it and its
+// children, while a terminal's Ctrl-C reaches only the caller. Throws Error (failure) naming the
+// program or the log when it cannot be started.
+pid_t spawn_logged(const std::vector<std::string>& argv, const std::filesystem::path& log, bool new_group);
 
 // The first executable regular file called `name` in the directories of $PATH, or an empty path
 // when there is none (or $PATH is unset). Empty $PATH entries (the current directory, to a

@@ -1,7 +1,7 @@
 // `ndrl plot SWEEP_DIR`: a sweep's finished cells summarised across seeds.
 //
 // Each finished cell yields named scalar metrics and curves (x, y) from its experiment's result
-// files (the extractor table in sweep_aggregate.cpp). Cells that differ only in their seed form
+// files (the extractor table in aggregate.cpp). Cells that differ only in their seed form
 // a group (SweepCell::group); per group and metric:
 //   summary.csv  group,metric,n_seeds,mean,std,iqm,iqm_low,iqm_high
 //                std with ddof 0 (stats::population_std); iqm the interquartile mean
@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "ndrl/experiments/sweep.hpp"
+#include "ndrl/sweep/directory.hpp"
 
-namespace ndrl::experiments {
+namespace ndrl::sweep {
 
 struct CurvePoint {
   std::string metric;
@@ -63,4 +63,4 @@ SweepSummary summarise_cells(const std::vector<GroupedMetrics>& cells, const Swe
 // Extracts every done cell of the sweep, writes <dir>/summary.csv and <dir>/curves.csv.
 SweepSummary aggregate_sweep(const Sweep& sweep);
 
-}  // namespace ndrl::experiments
+}  // namespace ndrl::sweep

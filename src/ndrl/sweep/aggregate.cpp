@@ -1,4 +1,4 @@
-#include "ndrl/experiments/sweep_aggregate.hpp"
+#include "ndrl/sweep/aggregate.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -12,7 +12,7 @@
 #include "ndrl/core/rng.hpp"
 #include "ndrl/core/stats.hpp"
 
-namespace ndrl::experiments {
+namespace ndrl::sweep {
 namespace fs = std::filesystem;
 
 namespace {
@@ -185,4 +185,4 @@ SweepSummary aggregate_sweep(const Sweep& sweep) {
   return summary;
 }
 
-}  // namespace ndrl::experiments
+}  // namespace ndrl::sweep

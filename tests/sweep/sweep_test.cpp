@@ -1,4 +1,4 @@
-#include "ndrl/experiments/sweep.hpp"
+#include "ndrl/sweep/directory.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -7,12 +7,19 @@
 #include <filesystem>
 
 #include "ndrl/core/error.hpp"
+#include "ndrl/core/config.hpp"
 #include "ndrl/core/files.hpp"
-#include "ndrl/experiments/sweep_aggregate.hpp"
+#include "ndrl/experiments/registry.hpp"
+#include "ndrl/sweep/aggregate.hpp"
+#include "ndrl/sweep/local.hpp"
+#include "ndrl/sweep/slurm.hpp"
 
-namespace ndrl::experiments {
+namespace ndrl::sweep {
 namespace {
 namespace fs = std::filesystem;
+
+// The check `ndrl sweep` gives the sweep library: each cell's config as `ndrl run` checks it.
+void check_config(const Config& config) { experiments::prepare_experiment(config, "unused"); }
 
 // A temporary folder holding two small configs, removed at the end of the test.
 class SweepTest : public ::testing::Test {
@@ -29,7 +36,7 @@ class SweepTest : public ::testing::Test {
   SweepSpec parse(const std::string& yaml) const { return parse_sweep(yaml, (dir_ / "s.yaml").string(), dir_); }
   std::string bad_input(const std::string& yaml) const {
     try {
-      check_sweep_cells(expand_sweep(parse(yaml)));
+      check_sweep_cells(expand_sweep(parse(yaml)), check_config);
     } catch (const BadInput& e) {
       return e.what();
     }
@@ -71,7 +78,7 @@ TEST_F(SweepTest, ListedCellsCombineWithEveryGridPointAndNestedMapsSetLeaves) {
   EXPECT_EQ(cells[3].assignments(), (std::vector<std::string>{"eval_windows=60", "data.train_windows=300",
                                                               "ensemble=false", "eval_windows=70", "seed=1"}));
   EXPECT_EQ(cells[3].group(), "ensemble=false eval_windows=70");
-  EXPECT_NO_THROW(check_sweep_cells(cells));
+  EXPECT_NO_THROW(check_sweep_cells(cells, check_config));
 }
 
 TEST_F(SweepTest, ConfigAxisVariesTheBaseFile) {
@@ -109,7 +116,7 @@ TEST_F(SweepTest, BadInputNamesTheField) {
 }
 
 TEST(SweepCells, SelectionParsesRangesAndSinglesAndRefusesTheRest) {
-  using ndrl::experiments::parse_cell_selection;
+  using ndrl::sweep::parse_cell_selection;
   EXPECT_EQ(parse_cell_selection("", 3), (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(parse_cell_selection("4-7", 8), (std::vector<int>{4, 5, 6, 7}));
   EXPECT_EQ(parse_cell_selection("0,2,5-6", 8), (std::vector<int>{0, 2, 5, 6}));
@@ -129,13 +136,13 @@ TEST(SweepCells, SelectionParsesRangesAndSinglesAndRefusesTheRest) {
 TEST_F(SweepTest, SweepDirectoryRefusesAnotherSweepAndReopensTheSame) {
   const auto spec = parse("base: a.yaml\ngrid: {seed: [0, 1]}\n");
   const auto out = (dir_ / "sweep").string();
-  const Sweep first = open_sweep(spec, out, true);
+  const Sweep first = open_sweep(spec, out, true, check_config);
   EXPECT_TRUE(is_sweep_dir(out));
-  EXPECT_NO_THROW(open_sweep(spec, out, true));
+  EXPECT_NO_THROW(open_sweep(spec, out, true, check_config));
   const Sweep loaded = load_sweep(out);
   EXPECT_EQ(names(loaded.cells), names(first.cells));
   try {
-    open_sweep(parse("base: a.yaml\ngrid: {seed: [0, 1, 2]}\n"), out, true);
+    open_sweep(parse("base: a.yaml\ngrid: {seed: [0, 1, 2]}\n"), out, true, check_config);
     FAIL() << "a different sweep was accepted";
   } catch (const BadInput& e) {
     EXPECT_NE(std::string(e.what()).find("holds another sweep"), std::string::npos) << e.what();
@@ -148,7 +155,7 @@ TEST_F(SweepTest, SweepDirectoryRefusesAnotherSweepAndReopensTheSame) {
 TEST_F(SweepTest, SweepDirectoryKeepsItsConfigsAndMovesWithThem) {
   const auto spec = parse("grid: {config: [a.yaml, b.yaml], seed: [0]}\n");
   const fs::path out = dir_ / "sweep";
-  const Sweep first = open_sweep(spec, out.string(), true);
+  const Sweep first = open_sweep(spec, out.string(), true, check_config);
   EXPECT_EQ(read_file(out / "configs" / "a.yaml"), read_file(dir_ / "a.yaml"));
   EXPECT_EQ(read_file(out / "configs" / "b.yaml"), read_file(dir_ / "b.yaml"));
   EXPECT_EQ(first.cells[1].config, out / "configs" / "b.yaml");
@@ -190,13 +197,13 @@ TEST_F(SweepTest, SweepDirectoryKeepsItsConfigsAndMovesWithThem) {
 TEST_F(SweepTest, ResumingRefusesAConfigChangedSinceTheSweepBegan) {
   const auto spec = parse("base: a.yaml\ngrid: {seed: [0, 1]}\n");
   const auto out = (dir_ / "sweep").string();
-  open_sweep(spec, out, true);
+  open_sweep(spec, out, true, check_config);
   // Comments and layout are not the config's content.
   write_file_atomic(dir_ / "a.yaml", "# the same\nexperiment:   cartpole-transition\nenv: stoch-cartpole\n");
-  EXPECT_NO_THROW(open_sweep(spec, out, true));
+  EXPECT_NO_THROW(open_sweep(spec, out, true, check_config));
   write_file_atomic(dir_ / "a.yaml", "experiment: cartpole-transition\nenv: stoch-cartpole\neval_windows: 70\n");
   try {
-    open_sweep(spec, out, true);
+    open_sweep(spec, out, true, check_config);
     FAIL() << "a changed config was accepted";
   } catch (const BadInput& e) {
     EXPECT_NE(std::string(e.what()).find("config " + fs::weakly_canonical(dir_ / "a.yaml").string() +
@@ -217,7 +224,7 @@ TEST_F(SweepTest, ConfigsOfOneFileNameInTwoFoldersStayApart) {
   write_file_atomic(dir_ / "other" / "a.yaml", "experiment: cartpole-transition\nenv: det-cartpole\n");
   const auto spec = parse("grid: {config: [a.yaml, other/a.yaml], seed: [0, 1]}\n");
   const fs::path out = dir_ / "sweep";
-  const Sweep sweep = open_sweep(spec, out.string(), true);
+  const Sweep sweep = open_sweep(spec, out.string(), true, check_config);
   EXPECT_EQ(names(sweep.cells), (std::vector<std::string>{"000-config-a_seed-0", "001-config-a_seed-1",
                                                           "002-config-other_a_seed-0", "003-config-other_a_seed-1"}));
   EXPECT_EQ(sweep.cells[0].group(), "config=a");
@@ -231,7 +238,7 @@ TEST_F(SweepTest, ConfigsOfOneFileNameInTwoFoldersStayApart) {
   // Only a.yaml against a.yml cannot be told apart by path.
   write_file_atomic(dir_ / "a.yml", read_file(dir_ / "a.yaml"));
   try {
-    open_sweep(parse("grid: {config: [a.yaml, a.yml]}\n"), (dir_ / "sweep2").string(), true);
+    open_sweep(parse("grid: {config: [a.yaml, a.yml]}\n"), (dir_ / "sweep2").string(), true, check_config);
     FAIL() << "a.yaml and a.yml were accepted";
   } catch (const BadInput& e) {
     EXPECT_NE(std::string(e.what()).find("field 'grid.config[1]' = " + fs::weakly_canonical(dir_ / "a.yml").string() +
@@ -250,12 +257,12 @@ TEST_F(SweepTest, ADirectoryThatNamedItsConfigsByAbsolutePathIsUpgraded) {
   write_file_atomic(out / "sweep.yaml", spec.resolved_yaml());
   ASSERT_NE(read_file(out / "sweep.yaml").find(dir_.string()), std::string::npos);
   EXPECT_EQ(load_sweep(out).cells[0].config, fs::weakly_canonical(dir_ / "a.yaml"));  // still readable as it is
-  const Sweep upgraded = open_sweep(spec, out.string(), true);
+  const Sweep upgraded = open_sweep(spec, out.string(), true, check_config);
   EXPECT_EQ(read_file(out / "sweep.yaml").find(dir_.string()), std::string::npos) << read_file(out / "sweep.yaml");
   EXPECT_EQ(read_file(out / "configs" / "a.yaml"), read_file(dir_ / "a.yaml"));
   EXPECT_EQ(names(upgraded.cells), (std::vector<std::string>{"000-seed-0", "001-seed-1"}));
   EXPECT_EQ(upgraded.cells[1].config, out / "configs" / "a.yaml");
-  EXPECT_NO_THROW(open_sweep(spec, out.string(), true));
+  EXPECT_NO_THROW(open_sweep(spec, out.string(), true, check_config));
 }
 
 TEST_F(SweepTest, CellStatusRoundTrips) {
@@ -289,7 +296,7 @@ TEST_F(SweepTest, SlurmScriptHasTheArrayAndResources) {
   const auto spec = parse(
       "base: a.yaml\ngrid: {seed: [0, 1, 2, 3]}\n"
       "resources: {cpus: 2, mem: 3G, time: '01:00:00', partition: short, gpus: 1, max_parallel: 2}\n");
-  const Sweep sweep = open_sweep(spec, (dir_ / "sweep").string(), false);
+  const Sweep sweep = open_sweep(spec, (dir_ / "sweep").string(), false, check_config);
   const std::string script = slurm_script(sweep, {1, 3}, "/opt/ndrl/bin/ndrl", "info");
   for (const char* line : {"#SBATCH --array=0-1%2\n", "#SBATCH --cpus-per-task=2\n", "#SBATCH --mem=3G\n",
                            "#SBATCH --time=01:00:00\n", "#SBATCH --partition=short\n", "#SBATCH --gres=gpu:1\n",
@@ -298,7 +305,7 @@ TEST_F(SweepTest, SlurmScriptHasTheArrayAndResources) {
     EXPECT_NE(script.find(line), std::string::npos) << line << " missing from\n" << script;
   EXPECT_NE(script.find("#SBATCH --output=" + fs::absolute(dir_ / "sweep").string() + "/slurm/%A_%a.out"),
             std::string::npos);
-  const std::string plain = slurm_script(open_sweep(parse("base: a.yaml\n"), (dir_ / "s2").string(), false), {0},
+  const std::string plain = slurm_script(open_sweep(parse("base: a.yaml\n"), (dir_ / "s2").string(), false, check_config), {0},
                                          "/opt/ndrl/bin/ndrl", "info");
   EXPECT_EQ(plain.find("--partition"), std::string::npos);
   EXPECT_EQ(plain.find("--gres"), std::string::npos);
@@ -382,4 +389,4 @@ TEST(SweepAggregate, ExtractsEachExperimentsResults) {
 }
 
 }  // namespace
-}  // namespace ndrl::experiments
+}  // namespace ndrl::sweep

@@ -1,0 +1,173 @@
+#include "ndrl/sweep/detail.hpp"
+
+#include <fcntl.h>
+#include <sched.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <thread>
+
+#include "ndrl/core/config.hpp"
+#include "ndrl/core/files.hpp"
+#include "ndrl/core/process.hpp"
+
+namespace ndrl::sweep::detail {
+namespace fs = std::filesystem;
+
+std::string flow_text(const YAML::Node& node) {
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+fs::path common_directory(const std::vector<std::string>& paths) {
+  fs::path root;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const fs::path dir = fs::path(paths[i]).parent_path();
+    if (i == 0) {
+      root = dir;
+      continue;
+    }
+    fs::path common;
+    for (auto a = root.begin(), b = dir.begin(); a != root.end() && b != dir.end() && *a == *b; ++a, ++b) common /= *a;
+    root = common;
+  }
+  return root;
+}
+
+std::string config_label(const std::string& path, const fs::path& root) {
+  fs::path relative = root.empty() ? fs::path(path) : fs::path(path).lexically_relative(root);
+  if (relative.empty() || *relative.begin() == "..") relative = fs::path(path).filename();
+  return relative.replace_extension().generic_string();
+}
+
+SweepSpec deep_copy(const SweepSpec& spec) {
+  SweepSpec copy = spec;
+  copy.overrides = YAML::Clone(spec.overrides);
+  copy.grid = YAML::Clone(spec.grid);
+  for (auto& cell : copy.cells) cell = YAML::Clone(cell);
+  return copy;
+}
+
+std::vector<std::string> config_paths(const SweepSpec& spec) {
+  std::vector<std::string> out;
+  SweepSpec copy = deep_copy(spec);
+  map_config_paths(copy, [&](const std::string& path, const std::string&) {
+    out.push_back(path);
+    return path;
+  });
+  return out;
+}
+
+std::string config_content(const fs::path& path) { return yaml_text(load_yaml_file(path)); }
+
+std::string hostname() {
+  char buffer[256] = {};
+  if (::gethostname(buffer, sizeof buffer - 1) != 0) return "unknown";
+  return buffer;
+}
+
+double now_unix() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+int available_cores() {
+  cpu_set_t set;
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+fs::path ndrl_executable() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw Error(ExitCode::failure, "cannot find the ndrl executable (/proc/self/exe): " + ec.message());
+  return exe;
+}
+
+std::string shell_quote(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string format_duration(double seconds) {
+  char buffer[32];
+  if (seconds < 120) std::snprintf(buffer, sizeof buffer, "%.0f s", seconds);
+  else if (seconds < 7200) std::snprintf(buffer, sizeof buffer, "%.1f min", seconds / 60);
+  else std::snprintf(buffer, sizeof buffer, "%.1f h", seconds / 3600);
+  return buffer;
+}
+
+bool on_path(const std::string& program) { return !find_program(program).empty(); }
+
+bool running_here(const CellStatus& status) {
+  if (status.state != CellState::running || status.host != hostname() || status.pid <= 0) return false;
+  if (::kill(static_cast<pid_t>(status.pid), 0) != 0) return false;
+  std::string cmdline;
+  try {
+    cmdline = read_file("/proc/" + std::to_string(status.pid) + "/cmdline");
+  } catch (const BadInput&) {
+    return false;
+  }
+  return cmdline.find("run-cell") != std::string::npos;
+}
+
+double elapsed_s(const CellStatus& s) {
+  return s.finished_unix > 0 && s.started_unix > 0 ? s.finished_unix - s.started_unix : 0.0;
+}
+
+void record_end(CellStatus& status, int wait_status) {
+  if (WIFSIGNALED(wait_status)) {
+    status.signal = WTERMSIG(wait_status);
+    status.exit_code = 128 + status.signal;
+  } else {
+    status.signal = 0;
+    status.exit_code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : 1;
+  }
+  status.finished_unix = now_unix();
+}
+
+std::string end_text(const CellStatus& s) {
+  if (s.signal != 0) return std::string("killed by signal ") + std::to_string(s.signal) + " (" + strsignal(s.signal) + ")";
+  return "exit status " + std::to_string(s.exit_code);
+}
+
+void append_line(const fs::path& log, const std::string& line) {
+  const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) return;
+  const std::string text = line + "\n";
+  (void)!::write(fd, text.data(), text.size());
+  ::close(fd);
+}
+
+std::string local_time_text() {
+  const std::time_t t = std::time(nullptr);
+  char buffer[64];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%d %H:%M:%S", std::localtime(&t));
+  return buffer;
+}
+
+std::string trim(std::string text) {
+  const auto b = text.find_first_not_of(" \t\r\n");
+  const auto e = text.find_last_not_of(" \t\r\n");
+  return b == std::string::npos ? "" : text.substr(b, e - b + 1);
+}
+
+std::string recorded_job_id(const Sweep& sweep) {
+  const fs::path file = sweep.dir / "slurm" / "job_id";
+  return fs::exists(file) ? trim(read_file(file)) : "";
+}
+
+bool slurm_job_queued(const std::string& job_id) {
+  if (job_id.empty() || !on_path("squeue")) return false;
+  const ProcessResult queued = run_process({"squeue", "-h", "-j", job_id, "-o", "%i"}, true);
+  return queued.exit_code == 0 && !trim(queued.output).empty();
+}
+
+}  // namespace ndrl::sweep::detail

@@ -1,0 +1,105 @@
+#include "ndrl/sweep/status.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+#include "ndrl/core/config.hpp"
+#include "ndrl/core/csv.hpp"
+#include "ndrl/core/error.hpp"
+#include "ndrl/core/files.hpp"
+#include "ndrl/core/process.hpp"
+#include "ndrl/sweep/detail.hpp"
+
+namespace ndrl::sweep {
+namespace fs = std::filesystem;
+using namespace detail;
+
+namespace {
+
+// The last line a cell's run wrote to its log.txt, without its time stamp and level: how far a
+// running cell has got ("" without a log).
+std::string last_log_message(const fs::path& cell_dir) {
+  std::ifstream in(cell_dir / "log.txt", std::ios::binary);
+  if (!in) return "";
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff tail = std::min<std::streamoff>(size, 4096);
+  in.seekg(size - tail);
+  std::string text(static_cast<std::size_t>(tail), '\0');
+  in.read(text.data(), tail);
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  const auto newline = text.rfind('\n');
+  std::string line = newline == std::string::npos ? text : text.substr(newline + 1);
+  if (!line.empty() && line[0] == '[') {
+    const auto stamp_end = line.find("] ");
+    const auto level_end = stamp_end == std::string::npos ? stamp_end : line.find(' ', stamp_end + 2);
+    if (level_end != std::string::npos) line = line.substr(level_end + 1);
+  }
+  return line;
+}
+
+}  // namespace
+
+int print_sweep_status(const Sweep& sweep) {
+  // Slurm's view of the recorded job, per cell: squeue (-r: one line per array task, pending
+  // ones included) for queued and running tasks, sacct (when accounting is on) for the rest.
+  std::map<int, std::string> slurm_state;
+  const std::string job_id = recorded_job_id(sweep);
+  if (!job_id.empty()) {
+    std::vector<int> task_cell;
+    std::istringstream mapping(read_file(sweep.dir / "slurm" / "array.cells"));
+    for (int index; mapping >> index;) task_cell.push_back(index);
+    auto record = [&](const std::string& job_task, const std::string& state) {
+      const auto underscore = job_task.find('_');
+      if (underscore == std::string::npos || job_task.substr(0, underscore) != job_id) return;
+      const std::string task = job_task.substr(underscore + 1);
+      if (task.empty() || task.find_first_not_of("0123456789") != std::string::npos) return;
+      const int t = std::atoi(task.c_str());
+      if (t < static_cast<int>(task_cell.size())) slurm_state.emplace(task_cell[static_cast<std::size_t>(t)], state);
+    };
+    if (on_path("squeue")) {
+      const ProcessResult queue = run_process({"squeue", "-h", "-r", "-j", job_id, "-o", "%i %T"}, true);
+      std::istringstream lines(queue.exit_code == 0 ? queue.output : "");
+      for (std::string id, state; lines >> id >> state;) record(id, state);
+    }
+    if (on_path("sacct")) {
+      const ProcessResult accounting =
+          run_process({"sacct", "-n", "-P", "-X", "-j", job_id, "-o", "JobID,State"}, true);
+      std::istringstream lines(accounting.exit_code == 0 ? accounting.output : "");
+      for (std::string line; std::getline(lines, line);) {
+        const auto bar = line.find('|');
+        if (bar != std::string::npos) record(line.substr(0, bar), trim(line.substr(bar + 1)));
+      }
+    }
+    std::printf("Slurm job %s%s\n", job_id.c_str(),
+                on_path("squeue") ? "" : " (squeue is not on PATH: states from the run directories only)");
+  }
+  std::map<CellState, int> counts;
+  std::printf("%-5s %-40s %-11s %5s %7s %9s  %s\n", "cell", "dir", "state", "exit", "attempt", "elapsed", "note");
+  for (const auto& cell : sweep.cells) {
+    const CellStatus s = read_cell_status(sweep.cell_dir(cell));
+    ++counts[s.state];
+    std::string note;
+    std::string elapsed = s.finished_unix > 0 ? format_duration(elapsed_s(s)) : "-";
+    const bool gone =
+        s.state == CellState::running && s.slurm_job.empty() && !running_here(s) && s.host == hostname();
+    if (const auto it = slurm_state.find(cell.index); it != slurm_state.end()) note = "slurm " + it->second;
+    else if (gone) note = "its process is gone (interrupted; a rerun resumes it)";
+    if (s.state == CellState::running && !gone) {
+      if (s.started_unix > 0) elapsed = format_duration(now_unix() - s.started_unix);  // so far
+      const std::string last = last_log_message(sweep.cell_dir(cell));
+      if (!last.empty()) note += (note.empty() ? "" : "; ") + last;
+    }
+    std::printf("%-5d %-40s %-11s %5d %7d %9s  %s\n", cell.index, cell.name.c_str(), state_name(s.state), s.exit_code,
+                s.attempt, elapsed.c_str(), note.c_str());
+  }
+  std::printf("%zu cells:", sweep.cells.size());
+  for (auto state : {CellState::done, CellState::running, CellState::failed, CellState::interrupted, CellState::pending})
+    std::printf(" %d %s", counts[state], state_name(state));
+  std::printf("\n");
+  sweep.write_index();
+  return 0;
+}
+
+}  // namespace ndrl::sweep
