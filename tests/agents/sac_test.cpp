@@ -234,14 +234,14 @@ SampleByHand sample_by_hand(const ActorOut& o, const at::Tensor& eps, double sca
   return {t * scale + bias, (normal - torch::log(scale * (1 - t.square()) + 1e-6)).sum(1, true)};
 }
 
-// Without gradients (the planner's terminal values, the SAC targets) the twin critic runs as two
-// fused three-layer chains: each Q and min(Q1, Q2) equal the networks written out in double, at
-// the planner's K = 1700, at one row, and on an expanded (stride-0) observation.
-TEST(Sac, CriticWithoutGradientsEqualsTheNetworksWrittenOut) {
+// In inference (the planner's terminal values) the twin critic runs as two fused three-layer
+// chains: each Q and min(Q1, Q2) equal the networks written out in double, at the planner's
+// K = 1700, at one row, and on an expanded (stride-0) observation.
+TEST(Sac, CriticInInferenceEqualsTheNetworksWrittenOut) {
   const int S = 12, A = 3;
   Sac sac(SacDims{S, A, 1.0, 0.0}, SacConfig::mujoco("hopper"), 7);
   auto gen = nn::make_generator(8);
-  torch::NoGradGuard no_grad;
+  c10::InferenceMode inference;
   for (const std::int64_t batch : {std::int64_t{1700}, std::int64_t{1}}) {
     SCOPED_TRACE(batch);
     const auto obs = at::normal(0.0, 1.0, {batch, S}, gen), act = at::rand({batch, A}, gen) * 2 - 1;

@@ -2,6 +2,8 @@
 // (arXiv:1812.05905); the clipped double-Q target is Fujimoto et al. (TD3, 2018).
 #include "ndrl/agents/sac.hpp"
 
+#include <c10/core/InferenceMode.h>
+
 #include <torch/torch.h>
 
 #include <cmath>
@@ -101,7 +103,12 @@ void TwinQImpl::reset_parameters(at::Generator& gen) {
   }
 }
 
-bool TwinQImpl::use_fused(const at::Tensor& obs) const { return obs.dim() == 2 && nn::runs_fused(obs); }
+// Inference only (InferenceMode: the planner's terminal values). SAC's targets, computed without
+// gradients during training, keep LibTorch's layers, so that training follows the same float
+// rounding, and hence the same trajectory, as before the critic was fused.
+bool TwinQImpl::use_fused(const at::Tensor& obs) const {
+  return obs.dim() == 2 && c10::InferenceMode::is_enabled() && nn::runs_fused(obs);
+}
 
 at::Tensor TwinQImpl::fused_q(int k, const at::Tensor& x) {
   std::vector<nn::DenseLayer> layers;

@@ -123,8 +123,8 @@ class TwinQImpl : public torch::nn::Module {
   const std::vector<at::Tensor>& biases() const { return biases_; }
 
  private:
-  // Without gradients, for 2-D inputs: each network's three layers fused, [in, out] weights as
-  // they are stored (the planner's terminal values, the SAC targets).
+  // In InferenceMode, for 2-D inputs (the planner's terminal values): each network's three
+  // layers fused, [in, out] weights as they are stored.
   at::Tensor fused_q(int k, const at::Tensor& x);
   bool use_fused(const at::Tensor& obs) const;
   std::vector<at::Tensor> weights_, biases_;
