@@ -89,6 +89,7 @@ void BM_QMinK1700Hopper(benchmark::State& state) {
   agents::Sac sac({p.S, p.A}, p.config, 0);
   auto gen = nn::make_generator(8);
   const auto obs = at::randn({1700, p.S}, gen), act = at::rand({1700, p.A}, gen) * 2 - 1;
+  c10::InferenceMode inference;  // as the planner computes its terminal values (fused critic)
   for (auto _ : state) benchmark::DoNotOptimize(sac.q_min(obs, act).data_ptr<float>());
   state.counters["rows/s"] = benchmark::Counter(1700.0 * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["roofline_ratio"] =
