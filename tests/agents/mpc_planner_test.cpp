@@ -38,6 +38,8 @@ class ShiftModel : public dynamics::TransitionModel {
  public:
   ShiftModel(ModelDims dims, std::string kind) : TransitionModel(dims), kind_(std::move(kind)) {}
   std::string kind() const override { return kind_; }
+  // Stands in for the model it names: the planner asks the capability, not the kind.
+  bool latent() const override { return kind_ == "lode" || kind_ == "lsde"; }
   ModelState step(const ModelState& state, const at::Tensor& action, c10::optional<at::Generator>) override {
     auto next = state.obs.clone();  // [K, S]
     next.select(1, 0).add_(dims().dt_s * (action.select(1, 0) + state.obs.select(1, 1)));

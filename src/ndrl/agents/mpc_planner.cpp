@@ -58,7 +58,7 @@ MpcPlanner::MpcPlanner(const MpcConfig& config, const envs::EnvSpec& spec)
 }
 
 bool MpcPlanner::samples_terminal_action(const dynamics::TransitionModel& model) const {
-  if (config_.terminal_action == "code") return model.kind() == "lode" || model.kind() == "lsde";
+  if (config_.terminal_action == "code") return model.latent();
   return config_.terminal_action == "sample";
 }
 

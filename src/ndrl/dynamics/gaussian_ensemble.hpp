@@ -87,6 +87,7 @@ class GaussianEnsemble : public TransitionModel {
   // Weights are drawn from `gen` (see reset_parameters).
   GaussianEnsemble(ModelDims dims, const EnsembleConfig& config, at::Generator& gen);
   std::string kind() const override { return "ens"; }
+  bool stochastic() const override { return true; }
 
   const EnsembleConfig& config() const { return config_; }
   int members() const { return config_.members; }

@@ -52,6 +52,7 @@ class LatentOde : public TransitionModel {
  public:
   LatentOde(ModelDims dims, const LatentOdeConfig& config);
   std::string kind() const override { return "lode"; }
+  bool latent() const override { return true; }
   int latent_dim() const { return config_.latent_dim; }
 
   // The posterior q(z0 | window) from obs [B, T, S] and actions [B, T, A]: the GRU reads

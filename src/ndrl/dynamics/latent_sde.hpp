@@ -37,6 +37,8 @@ class LatentSde : public TransitionModel {
  public:
   LatentSde(std::shared_ptr<LatentOde> drift, const LatentSdeConfig& config);
   std::string kind() const override { return "lsde"; }
+  bool latent() const override { return true; }
+  bool stochastic() const override { return true; }
 
   // The drift's prior start {obs, z0}.
   ModelState init(const at::Tensor& obs, c10::optional<at::Generator> gen) override;

@@ -38,6 +38,7 @@ class NeuralSde : public TransitionModel {
  public:
   NeuralSde(std::shared_ptr<NeuralOde> drift, const NeuralSdeConfig& config);
   std::string kind() const override { return "sde"; }
+  bool stochastic() const override { return true; }
 
   ModelState step(const ModelState& state, const at::Tensor& action, c10::optional<at::Generator> gen) override;
 

@@ -31,7 +31,11 @@ class TransitionModel : public torch::nn::Module {
  public:
   explicit TransitionModel(ModelDims dims);
 
-  virtual std::string kind() const = 0;  // "ode", "sde", "lode", "lsde", "ens"
+  virtual std::string kind() const = 0;  // "ode", "sde", "lode", "lsde", "ens": a label (files, logs)
+  // Capabilities, which callers ask instead of the kind. Latent: the state carries a latent that
+  // filter() advances from real observations. Stochastic: step() samples when given a generator.
+  virtual bool latent() const { return false; }
+  virtual bool stochastic() const { return false; }
   const ModelDims& dims() const { return dims_; }
 
   // Start states for observations [B, S]; latent models draw z0 ~ N(0, I) from `gen` (zeros

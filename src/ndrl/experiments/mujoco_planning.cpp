@@ -169,7 +169,6 @@ class PlanningRun {
   }
 
   void run_epoch(int epoch, at::Generator& gen, Rng& rng) {
-    const bool latent = c_.method == "lode" || c_.method == "lsde";
     dynamics::TransitionModel* model = planner_ ? models_->top.get() : nullptr;
     int steps = 0;
     bool first = true;
@@ -198,9 +197,11 @@ class PlanningRun {
         }
         const envs::Action action = to_action(a);
         const auto r = env_->step(action);
-        if (model && latent) {
+        if (model) {
           torch::NoGradGuard no_grad;
-          state = model->filter(state, s, a);  // z_{t+1} = F(a_t, z_t, o_t): deterministic, real o_t
+          // Latent models: z_{t+1} = F(a_t, z_t, o_t), deterministic, from the real o_t; the
+          // others hold the real observation (the next step sets it anyway).
+          state = model->filter(state, s, a);
         }
         replay_.push(o, action, r.reward, r.obs, r.terminated);
         ep.actions.push_back(action);
