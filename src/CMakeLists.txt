@@ -23,6 +23,7 @@ add_library(ndrl_envs STATIC
   ndrl/envs/cartpole.cpp
   ndrl/envs/env.cpp
   ndrl/envs/mujoco_env.cpp
+  ndrl/envs/task_facts.cpp
   ndrl/envs/registry.cpp
   ndrl/envs/rollout.cpp)
 target_link_libraries(ndrl_envs PUBLIC ndrl_core mujoco::mujoco)

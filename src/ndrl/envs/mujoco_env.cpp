@@ -10,57 +10,22 @@
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/files.hpp"
 #include "ndrl/core/log.hpp"
+#include "ndrl/envs/task_facts.hpp"
 
 namespace ndrl::envs {
 namespace {
 
-// What differs between the three tasks (spec §1.3-1.5); the step logic is shared.
-struct TaskFacts {
-  const char* family;
-  const char* mjcf_file;
-  int nq, nv, nu;  // what the model file must give
-  // Position labels and kinds in qpos order; the velocity of each follows in qvel order.
-  std::vector<std::string> position_labels;
-  std::vector<DimKind> position_kinds;
-  std::vector<int> no_pos_hidden, no_vel_hidden;  // full-observation indices
-  double ctrl_cost_weight;
-  double healthy_reward;   // paid on every step, the terminating one included
-  bool clip_velocities;    // observed qvel clipped to +-velocity_clip
-  bool can_terminate;
-};
-
-constexpr double kForwardRewardWeight = 1.0;
-constexpr double kVelocityClip = 10.0;
-
-const TaskFacts& facts(MujocoTask task) {
-  using K = DimKind;
-  static const TaskFacts swimmer{
-      "swimmer", "swimmer.xml", 5, 5, 2,
-      {"x", "y", "heading", "motor1_angle", "motor2_angle"},
-      {K::position, K::position, K::angle, K::angle, K::angle},
-      {0, 1, 2}, {5, 6, 7},  // D13: the paper's "5th to 8th" = v_x, v_y, heading rate
-      1e-4, 0.0, false, false};
-  static const TaskFacts hopper{
-      "hopper", "hopper.xml", 6, 6, 3,
-      {"x", "z", "torso_angle", "thigh_angle", "leg_angle", "foot_angle"},
-      {K::position, K::position, K::angle, K::angle, K::angle, K::angle},
-      {0, 1}, {8},
-      1e-3, 1.0, true, true};
-  static const TaskFacts walker{
-      "walker2d", "walker2d.xml", 9, 9, 6,
-      {"x", "z", "torso_angle", "thigh_angle", "leg_angle", "foot_angle", "thigh_left_angle",
-       "leg_left_angle", "foot_left_angle"},
-      {K::position, K::position, K::angle, K::angle, K::angle, K::angle, K::angle, K::angle,
-       K::angle},
-      {0, 1}, {11},
-      1e-3, 1.0, true, true};
+// What differs between the three tasks lives in envs/task_facts.hpp; the step logic is shared.
+const char* family_name(MujocoTask task) {
   switch (task) {
-    case MujocoTask::swimmer: return swimmer;
-    case MujocoTask::hopper: return hopper;
-    case MujocoTask::walker2d: return walker;
+    case MujocoTask::swimmer: return "swimmer";
+    case MujocoTask::hopper: return "hopper";
+    case MujocoTask::walker2d: return "walker2d";
   }
   throw Error(ExitCode::failure, "unknown MuJoCo task");
 }
+
+const TaskFacts& facts(MujocoTask task) { return *mujoco_task_facts(family_name(task)); }
 
 // MuJoCo's warnings (e.g. an unstable simulation it resets) go to our log, instead of to
 // stdout and a MUJOCO_LOG.TXT in whatever directory the program runs in.
@@ -308,7 +273,7 @@ StepResult MujocoEnv::step(const Action& action) {
   const double x_velocity = (data_->qpos[0] - x_before) / spec_.dt_s;
 
   StepResult result;
-  result.reward = kForwardRewardWeight * x_velocity + f.healthy_reward - f.ctrl_cost_weight * ctrl_cost;
+  result.reward = f.forward_reward_weight * x_velocity + f.healthy_reward - f.ctrl_cost_weight * ctrl_cost;
   result.terminated = f.can_terminate && !healthy();
   result.truncated = steps_ >= params_.max_episode_steps;
   result.obs = observe();
@@ -316,19 +281,15 @@ StepResult MujocoEnv::step(const Action& action) {
 }
 
 bool MujocoEnv::healthy() const {
+  const TaskFacts& f = facts(task_);
   const double* qpos = data_->qpos;
-  const double z = qpos[1];
-  const double angle = qpos[2];
-  switch (task_) {
-    case MujocoTask::swimmer: return true;
-    case MujocoTask::hopper: {
-      // Every entry of concat(qpos, qvel)[2:], unclipped, strictly inside (-100, 100).
-      const auto in_range = [](double v) { return -100.0 < v && v < 100.0; };
-      const bool state_ok = std::all_of(qpos + 2, qpos + model_->nq, in_range) &&
-                            std::all_of(data_->qvel, data_->qvel + model_->nv, in_range);
-      return state_ok && 0.7 < z && -0.2 < angle && angle < 0.2;
-    }
-    case MujocoTask::walker2d: return 0.8 < z && z < 2.0 && -1.0 < angle && angle < 1.0;
+  if (f.z_range && !f.z_range->contains(qpos[1])) return false;
+  if (f.angle_range && !f.angle_range->contains(qpos[2])) return false;
+  if (f.state_range) {
+    // Every entry of concat(qpos, qvel)[2:], unclipped.
+    const auto in_range = [&](double v) { return f.state_range->contains(v); };
+    if (!std::all_of(qpos + 2, qpos + model_->nq, in_range) || !std::all_of(data_->qvel, data_->qvel + model_->nv, in_range))
+      return false;
   }
   return true;
 }
@@ -336,7 +297,8 @@ bool MujocoEnv::healthy() const {
 double MujocoEnv::full_value(int k) const {
   if (k < model_->nq) return data_->qpos[k];
   const double v = data_->qvel[k - model_->nq];
-  return facts(task_).clip_velocities ? std::clamp(v, -kVelocityClip, kVelocityClip) : v;
+  const TaskFacts& f = facts(task_);
+  return f.clip_velocities ? std::clamp(v, -f.velocity_clip, f.velocity_clip) : v;
 }
 
 std::vector<double> MujocoEnv::full_observation() const {

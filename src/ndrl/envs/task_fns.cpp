@@ -2,6 +2,8 @@
 
 #include <torch/torch.h>
 
+#include <cmath>
+
 #include "ndrl/core/config.hpp"
 #include "ndrl/envs/cartpole.hpp"
 
@@ -14,18 +16,8 @@ void TaskOptions::validate(const std::string& prefix) const {
 
 TaskFns::TaskFns(EnvSpec spec, TaskOptions options) : spec_(std::move(spec)), options_(std::move(options)) {
   options_.validate("task");
-  if (spec_.family == "swimmer") {
-    ctrl_cost_weight_ = 1e-4;
-    vx_full_index_ = 5;
-  } else if (spec_.family == "hopper") {
-    ctrl_cost_weight_ = 1e-3;
-    healthy_reward_ = 1.0;
-    vx_full_index_ = 6;
-  } else if (spec_.family == "walker2d") {
-    ctrl_cost_weight_ = 1e-3;
-    healthy_reward_ = 1.0;
-    vx_full_index_ = 9;
-  } else if (spec_.family != "cartpole") {
+  facts_ = mujoco_task_facts(spec_.family);
+  if (!facts_ && spec_.family != "cartpole") {
     throw Error(ExitCode::failure, "no task functions for env family '" + spec_.family + "'");
   }
 }
@@ -44,9 +36,11 @@ at::Tensor TaskFns::reward(const at::Tensor& obs, const at::Tensor& act, const a
   } else if (x0.defined()) {
     forward = (feature(next_obs, 0) - x0) / spec_.dt_s;
   } else {
-    forward = 0.5 * (feature(obs, vx_full_index_) + feature(next_obs, vx_full_index_));
+    const int vx = facts_->x_velocity_index();
+    forward = 0.5 * (feature(obs, vx) + feature(next_obs, vx));
   }
-  return forward + healthy_reward_ - ctrl_cost_weight_ * act.square().sum(-1);
+  if (facts_->forward_reward_weight != 1.0) forward = facts_->forward_reward_weight * forward;
+  return forward + facts_->healthy_reward - facts_->ctrl_cost_weight * act.square().sum(-1);
 }
 
 at::Tensor TaskFns::terminated(const at::Tensor& next_obs) const {
@@ -62,21 +56,30 @@ at::Tensor TaskFns::terminated(const at::Tensor& next_obs) const {
   if (!spec_.masked_dims.empty() && options_.pomdp_termination == "never") return none;
 
   auto healthy = torch::isfinite(next_obs).all(-1);
-  const at::Tensor z = feature(next_obs, 1);
-  const at::Tensor angle = feature(next_obs, 2);
-  if (spec_.family == "hopper") {
-    // Every observed entry from full index 2 on (angles and velocities) inside (-100, 100).
+  // v inside the open range, comparing only against its finite ends.
+  const auto inside = [](const at::Tensor& v, const OpenRange& r) {
+    at::Tensor ok;
+    if (std::isfinite(r.low)) ok = v > r.low;
+    if (std::isfinite(r.high)) ok = ok.defined() ? ok & (v < r.high) : v < r.high;
+    return ok;
+  };
+  const auto require = [&](const at::Tensor& ok) {
+    if (ok.defined()) healthy = healthy & ok;
+  };
+  if (facts_->state_range) {
+    // Every observed entry from full index 2 on (angles and velocities).
     std::vector<int64_t> rest;
     for (int i = 0; i < spec_.obs_dim; ++i)
       if (spec_.full_obs_index[static_cast<std::size_t>(i)] >= 2) rest.push_back(i);
-    if (!rest.empty())
-      healthy = healthy & (next_obs.index_select(-1, torch::tensor(rest, torch::kLong)).abs() < 100.0).all(-1);
-    if (z.defined()) healthy = healthy & (z > 0.7);
-    if (angle.defined()) healthy = healthy & (angle > -0.2) & (angle < 0.2);
-  } else {  // walker2d
-    if (z.defined()) healthy = healthy & (z > 0.8) & (z < 2.0);
-    if (angle.defined()) healthy = healthy & (angle > -1.0) & (angle < 1.0);
+    if (!rest.empty()) {
+      const auto ok = inside(next_obs.index_select(-1, torch::tensor(rest, torch::kLong)), *facts_->state_range);
+      if (ok.defined()) healthy = healthy & ok.all(-1);
+    }
   }
+  const at::Tensor z = feature(next_obs, 1);
+  const at::Tensor angle = feature(next_obs, 2);
+  if (z.defined() && facts_->z_range) require(inside(z, *facts_->z_range));
+  if (angle.defined() && facts_->angle_range) require(inside(angle, *facts_->angle_range));
   return ~healthy;
 }
 

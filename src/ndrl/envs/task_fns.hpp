@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ndrl/envs/env.hpp"
+#include "ndrl/envs/task_facts.hpp"
 
 namespace ndrl::envs {
 
@@ -46,9 +47,7 @@ class TaskFns {
 
   EnvSpec spec_;
   TaskOptions options_;
-  double ctrl_cost_weight_ = 0.0;
-  double healthy_reward_ = 0.0;
-  int vx_full_index_ = -1;
+  const TaskFacts* facts_ = nullptr;  // MuJoCo families; nullptr for CartPole
 };
 
 }  // namespace ndrl::envs
