@@ -19,6 +19,7 @@
 #include "ndrl/core/log.hpp"
 #include "ndrl/core/process.hpp"
 #include "ndrl/core/run_dir.hpp"
+#include "ndrl/core/stats.hpp"
 #include "ndrl/core/torch_runtime.hpp"
 #include "ndrl/envs/registry.hpp"
 #include "ndrl/envs/rollout.hpp"
@@ -102,23 +103,21 @@ int cmd_rollout(const RolloutArgs& args) {
       recorder = std::make_unique<envs::TrajectoryRecorder>(env->spec());
     }
     const auto episodes = envs::run_rollouts(*env, ro, recorder.get());
-    double sum = 0, sq = 0, len = 0;
+    std::vector<double> returns, lengths;
     int terminated = 0;
     for (const auto& e : episodes) {
-      sum += e.episode_return;
-      sq += e.episode_return * e.episode_return;
-      len += e.length;
+      returns.push_back(e.episode_return);
+      lengths.push_back(e.length);
       terminated += e.terminated ? 1 : 0;
     }
-    const double n = static_cast<double>(episodes.size());
-    const double mean = sum / n;
-    const double std = std::sqrt(std::max(0.0, sq / n - mean * mean));
+    const double mean = stats::mean(returns), std = stats::population_std(returns);
     if (names.size() == 1) {
       for (const auto& e : episodes)
         std::printf("  episode %3d  return %12.4f  length %5d%s\n", e.episode, e.episode_return, e.length,
                     e.terminated ? "  terminated" : (e.truncated ? "  truncated" : ""));
     }
-    std::printf("%-26s %8d %10.3f %10.3f %10.1f %10d\n", name.c_str(), args.episodes, mean, std, len / n, terminated);
+    std::printf("%-26s %8d %10.3f %10.3f %10.1f %10d\n", name.c_str(), args.episodes, mean, std, stats::mean(lengths),
+                terminated);
     if (recorder) {
       write_file_atomic(args.trajectory_csv, recorder->text());
       std::printf("trajectory written to %s\n", args.trajectory_csv.c_str());

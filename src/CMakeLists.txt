@@ -42,6 +42,7 @@ file(GLOB NDRL_TORCH_SOURCES CONFIGURE_DEPENDS
 add_library(ndrl_torch STATIC
   ndrl/core/torch_runtime.cpp
   ndrl/envs/task_fns.cpp
+  ndrl/envs/tensor_io.cpp
   ${NDRL_TORCH_SOURCES})
 target_link_libraries(ndrl_torch PUBLIC ndrl_envs ${TORCH_LIBRARIES} ${DNNL_LIBRARY} ${CMAKE_DL_LIBS})
 target_include_directories(ndrl_torch PRIVATE ${DNNL_INCLUDE_DIR})

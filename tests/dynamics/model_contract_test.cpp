@@ -43,6 +43,17 @@ std::shared_ptr<LatentOde> make_lode(std::uint64_t seed) {
   return m;
 }
 
+// An SDE model over its drift model, its generator part (diffusion, emission) initialised from
+// seed + 1.
+template <class Sde, class Drift, class Config>
+std::shared_ptr<TransitionModel> sde_over(std::shared_ptr<Drift> drift, Config config, std::uint64_t seed) {
+  config.width = 16;
+  auto m = std::make_shared<Sde>(std::move(drift), config);
+  auto gen = nn::make_generator(seed + 1);
+  m->init_generator(gen);
+  return m;
+}
+
 // Each model, built from `seed`, and what it promises.
 struct Kind {
   std::string name;
@@ -53,27 +64,9 @@ struct Kind {
 std::vector<Kind> kinds() {
   return {
       {"ode", [](std::uint64_t s) { return std::static_pointer_cast<TransitionModel>(make_ode(s)); }, false, false},
-      {"sde",
-       [](std::uint64_t s) {
-         NeuralSdeConfig c;
-         c.width = 16;
-         auto m = std::make_shared<NeuralSde>(make_ode(s), c);
-         auto gen = nn::make_generator(s + 1);
-         m->init_generator(gen);
-         return std::static_pointer_cast<TransitionModel>(m);
-       },
-       false, true},
+      {"sde", [](std::uint64_t s) { return sde_over<NeuralSde>(make_ode(s), NeuralSdeConfig{}, s); }, false, true},
       {"lode", [](std::uint64_t s) { return std::static_pointer_cast<TransitionModel>(make_lode(s)); }, true, false},
-      {"lsde",
-       [](std::uint64_t s) {
-         LatentSdeConfig c;
-         c.width = 16;
-         auto m = std::make_shared<LatentSde>(make_lode(s), c);
-         auto gen = nn::make_generator(s + 1);
-         m->init_generator(gen);
-         return std::static_pointer_cast<TransitionModel>(m);
-       },
-       true, true},
+      {"lsde", [](std::uint64_t s) { return sde_over<LatentSde>(make_lode(s), LatentSdeConfig{}, s); }, true, true},
       {"ens",
        [](std::uint64_t s) {
          EnsembleConfig c;

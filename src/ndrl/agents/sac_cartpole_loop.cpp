@@ -8,6 +8,7 @@
 #include "ndrl/core/metrics.hpp"
 #include "ndrl/core/rng.hpp"
 #include "ndrl/envs/env.hpp"
+#include "ndrl/envs/tensor_io.hpp"
 #include "ndrl/nn/init.hpp"
 
 namespace ndrl::agents {
@@ -21,20 +22,6 @@ void SacCartPoleLoopConfig::validate(const std::string& prefix) const {
   require(final_eval_episodes >= 0, join_field(prefix, "final_eval_episodes"), final_eval_episodes, "must be >= 0");
   require(max_env_steps >= 0, join_field(prefix, "max_env_steps"), max_env_steps, "must be >= 0 (0 = no budget)");
 }
-
-namespace {
-
-// One observation as a [1, S] tensor (borrowed: used before `obs` changes).
-at::Tensor as_row(const envs::Obs& obs) {
-  return torch::from_blob(const_cast<float*>(obs.data()), {1, static_cast<std::int64_t>(obs.size())}, torch::kFloat);
-}
-
-envs::Action to_action(const at::Tensor& row) {
-  const auto a = row.contiguous();
-  return {a.data_ptr<float>(), a.data_ptr<float>() + a.numel()};
-}
-
-}  // namespace
 
 void summarise(PolicyEvaluation& e) {
   const auto n = static_cast<double>(e.returns.size());
@@ -59,7 +46,7 @@ PolicyEvaluation evaluate_policy(Sac& agent, envs::Env& env, int episodes, int m
     double ret = 0.0;
     int len = 0;
     while (max_steps <= 0 || len < max_steps) {
-      const auto r = env.step(to_action(agent.act(as_row(obs), ActMode::deterministic)));
+      const auto r = env.step(envs::to_action(agent.act(envs::obs_row(obs), ActMode::deterministic)));
       ret += r.reward;
       ++len;
       obs = r.obs;
@@ -95,7 +82,7 @@ SacCartPoleResult train_sac_cartpole(Sac& agent, envs::Env& env, envs::Env& eval
       // The action is chosen before the update, as in the reference loop.
       const envs::Action action = episode < config.random_episodes
                                       ? envs::uniform_action(spec, explore)
-                                      : to_action(agent.act(as_row(obs), ActMode::stochastic, policy_gen));
+                                      : envs::to_action(agent.act(envs::obs_row(obs), ActMode::stochastic, policy_gen));
       if (buffer.size() > batch) {
         const auto l = agent.update(buffer.sample(batch, replay), policy_gen);
         sums.critic_loss += l.critic_loss;

@@ -20,7 +20,7 @@ void MetricsLog::write(const std::filesystem::path& path) const {
   std::string text = "step,phase,metric,value\n";
   text.reserve(rows_.size() * 40);
   for (const auto& r : rows_)
-    text += std::to_string(r.step) + "," + r.phase + "," + r.metric + "," + format_double(r.value) + "\n";
+    text += csv_row(r.step, r.phase, r.metric, r.value);
   write_file_atomic(path, text);
 }
 

@@ -23,6 +23,9 @@ class Rng {
 
   // A new stream derived from (seed, name): independent of the parent's position.
   static Rng derive(std::uint64_t seed, std::string_view name);
+  // The seed of the stream derived from (seed, name): its first draw, for seeding another
+  // generator (LibTorch's, an env's) from a named stream.
+  static std::uint64_t derive_seed(std::uint64_t seed, std::string_view name) { return derive(seed, name).next_u64(); }
   // A child stream derived from this stream's seed and a name (does not advance this stream).
   Rng split(std::string_view name) const;
 

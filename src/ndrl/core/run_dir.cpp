@@ -28,8 +28,7 @@ void append_provenance(const fs::path& file) {
   std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   char host[256] = {};
   if (::gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "unknown");
-  text += std::string(when) + "," + csv_field(p.commit) + "," + csv_field(p.gemm) + "," + csv_field(p.cpu_kernels) + "," +
-          std::to_string(p.threads) + "," + csv_field(host) + "," + std::to_string(::getpid()) + "\n";
+  text += csv_row(when, p.commit, p.gemm, p.cpu_kernels, p.threads, host, ::getpid());
   write_file_atomic(file, text);
 }
 

@@ -16,11 +16,7 @@ TrajectoryRecorder::TrajectoryRecorder(const EnvSpec& spec) {
 }
 
 void TrajectoryRecorder::add(int episode, int t, const Obs& obs, const Action& action, const StepResult& result) {
-  text_ += std::to_string(episode) + "," + std::to_string(t);
-  for (float v : obs) text_ += "," + format_float(v);
-  for (float v : action) text_ += "," + format_float(v);
-  text_ += "," + format_double(result.reward) + "," + (result.terminated ? "1" : "0") + "," +
-           (result.truncated ? "1" : "0") + "\n";
+  text_ += csv_row(episode, t, obs, action, result.reward, result.terminated ? 1 : 0, result.truncated ? 1 : 0);
 }
 
 std::vector<EpisodeSummary> run_rollouts(Env& env, const RolloutOptions& options, TrajectoryRecorder* recorder) {

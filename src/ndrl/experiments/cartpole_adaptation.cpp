@@ -88,8 +88,6 @@ std::string length_tag(double L) {
 
 bool has(const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
-std::uint64_t stream(std::uint64_t seed, const std::string& name) { return Rng::derive(seed, name).next_u64(); }
-
 // Raw (obs, action) -> raw next obs through a state-space model's deterministic step.
 TransitionFn deterministic_step(std::shared_ptr<dynamics::NeuralOde> model) {
   return [model](const at::Tensor& obs, const at::Tensor& action) {
@@ -135,7 +133,7 @@ class Adaptation {
 
   TargetData target_data(double L) const {
     const std::string tag = "L=" + length_tag(L) + "/data";
-    auto env = target_env(L, stream(c_.fit.seed, tag + "/env"));
+    auto env = target_env(L, Rng::derive_seed(c_.fit.seed, tag + "/env"));
     Rng rng = Rng::derive(c_.fit.seed, tag);
     TargetData d;
     d.train = train::collect_random_windows(*env, c_.target_data.windows, c_.target_data.window, rng);
@@ -158,7 +156,7 @@ class Adaptation {
   // ODE: the remap trained by the multi-step rollout MSE on the target windows.
   std::shared_ptr<dynamics::NeuralOde> fit_augmented_ode(const TargetData& d, const std::string& cell,
                                                          MetricsLog& metrics, int* updates = nullptr) const {
-    auto gen = nn::make_generator(stream(c_.fit.seed, cell + "/train"));
+    auto gen = nn::make_generator(Rng::derive_seed(c_.fit.seed, cell + "/train"));
     std::vector<at::Tensor> params;
     auto m = augmented_ode(d, gen, params);
     torch::optim::Adam opt(params, torch::optim::AdamOptions(c_.remap_optim.lr).weight_decay(c_.remap_optim.weight_decay));
@@ -176,7 +174,7 @@ class Adaptation {
   // a fresh critic; only the adapted drift is used afterwards.
   std::shared_ptr<dynamics::NeuralOde> fit_augmented_sde_drift(const TargetData& d, const std::string& cell,
                                                                MetricsLog& metrics) const {
-    auto gen = nn::make_generator(stream(c_.fit.seed, cell + "/train"));
+    auto gen = nn::make_generator(Rng::derive_seed(c_.fit.seed, cell + "/train"));
     std::vector<at::Tensor> params;
     auto m = augmented_ode(d, gen, params);
     const auto& source_sde = *sources_.models->sde;
@@ -219,14 +217,14 @@ class Adaptation {
   std::shared_ptr<dynamics::GaussianEnsemble> fit_augmented_ensemble(double L, const std::string& cell,
                                                                      MetricsLog& metrics) const {
     const auto& source = *sources_.ensemble->ens;
-    auto gen = nn::make_generator(stream(c_.fit.seed, cell + "/train"));
+    auto gen = nn::make_generator(Rng::derive_seed(c_.fit.seed, cell + "/train"));
     auto m = std::make_shared<dynamics::GaussianEnsemble>(dims_, source.config(), gen);
     nn::copy_state(*m, source);
     m->freeze_except_output_layer();
     auto fit = c_.ens_adapt_fit;
     if (c_.fit.max_updates > 0 && fit.max_epochs == 0) fit.max_epochs = std::max(1, c_.fit.max_updates / 10);
     train::EnsembleTrainer trainer(*m, fit);
-    auto env = target_env(L, stream(c_.fit.seed, cell + "/data.env"));
+    auto env = target_env(L, Rng::derive_seed(c_.fit.seed, cell + "/data.env"));
     Rng rng = Rng::derive(c_.fit.seed, cell + "/data");
     const auto t = train::collect_random_transitions(*env, c_.target_data.ensemble_transitions, rng);
     const auto report = trainer.fit(dynamics::make_ensemble_data(t.obs, t.actions, t.rewards, t.next_obs), gen, &metrics,
@@ -239,9 +237,9 @@ class Adaptation {
   // Trains the inverse model in the target env at L and returns the adapted policy.
   BatchPolicy adapt(double L, const std::string& cell, const TransitionFn& source_model,
                     const TransitionFn& target_model, MetricsLog& metrics) const {
-    agents::InverseDynamics inverse(spec_.obs_dim, spec_.act_dim, c_.inverse, stream(c_.fit.seed, cell + "/inverse.init"));
+    agents::InverseDynamics inverse(spec_.obs_dim, spec_.act_dim, c_.inverse, Rng::derive_seed(c_.fit.seed, cell + "/inverse.init"));
     torch::optim::Adam opt(inverse->parameters(), torch::optim::AdamOptions(c_.inverse.lr));
-    auto env = target_env(L, stream(c_.fit.seed, cell + "/inverse.env"));
+    auto env = target_env(L, Rng::derive_seed(c_.fit.seed, cell + "/inverse.env"));
     Rng rng = Rng::derive(c_.fit.seed, cell + "/inverse");
     const BatchPolicy source_policy = agents::deterministic_policy(*sources_.policy);
     const auto report = agents::train_inverse_dynamics(inverse, opt, *env, source_policy, source_model, target_model, rng,
@@ -255,7 +253,7 @@ class Adaptation {
   TransitionFn source_ode_step() const { return deterministic_step(sources_.models->ode); }
   TransitionFn source_ensemble_step(const std::string& cell) const {
     auto model = sources_.ensemble->ens;
-    auto gen = nn::make_generator(stream(c_.fit.seed, cell + "/source.elites"));
+    auto gen = nn::make_generator(Rng::derive_seed(c_.fit.seed, cell + "/source.elites"));
     return [model, gen](const at::Tensor& obs, const at::Tensor& action) mutable {
       return model->random_elite_mean(obs, action, gen).next_obs;
     };
@@ -265,15 +263,15 @@ class Adaptation {
   // (envs-and-cartpole.md §9.7; the first episode random).
   BatchPolicy scratch_policy(double L, const std::string& cell, MetricsLog& metrics,
                              std::unique_ptr<agents::Sac>& agent) const {
-    agent = std::make_unique<agents::Sac>(agents::SacDims::from_env(spec_), c_.sac, stream(c_.fit.seed, cell + "/sac.init"));
+    agent = std::make_unique<agents::Sac>(agents::SacDims::from_env(spec_), c_.sac, Rng::derive_seed(c_.fit.seed, cell + "/sac.init"));
     agents::SacCartPoleLoopConfig loop;
     loop.n_episodes = std::numeric_limits<int>::max() - 1;
     loop.max_env_steps = c_.scratch_transitions;
     loop.random_episodes = 1;
     loop.monitor_every = 0;
     loop.final_eval_episodes = 0;
-    loop.seed = stream(c_.fit.seed, cell + "/sac.loop");
-    auto env = target_env(L, stream(c_.fit.seed, cell + "/sac.env"));
+    loop.seed = Rng::derive_seed(c_.fit.seed, cell + "/sac.loop");
+    auto env = target_env(L, Rng::derive_seed(c_.fit.seed, cell + "/sac.env"));
     MetricsLog m;
     const auto r = agents::train_sac_cartpole(*agent, *env, *env, loop, &m);
     for (const auto& row : m.rows()) metrics.add(row.step, cell + "/" + row.phase, row.metric, row.value);
@@ -282,9 +280,9 @@ class Adaptation {
   }
 
   agents::PolicyEvaluation evaluate(const BatchPolicy& policy, double L) const {
-    const std::uint64_t base = stream(c_.fit.seed, "L=" + length_tag(L) + "/eval");  // the same episodes for every policy
+    const std::uint64_t base = Rng::derive_seed(c_.fit.seed, "L=" + length_tag(L) + "/eval");  // the same episodes for every policy
     return agents::evaluate_batched(
-        policy, [&](int e) { return target_env(L, stream(base, std::to_string(e))); }, c_.eval_episodes);
+        policy, [&](int e) { return target_env(L, Rng::derive_seed(base, std::to_string(e))); }, c_.eval_episodes);
   }
 
   // One (pole length, policy) cell: its row of adaptation.csv.
@@ -309,9 +307,8 @@ class Adaptation {
     }
     const auto e = evaluate(pi, L);
     logger()->info("{}: return {:.1f} +- {:.1f} over {} episodes", cell, e.mean_return, e.std_return, e.returns.size());
-    return c_.setting + "," + length_tag(L) + "," + policy + "," + std::to_string(c_.fit.seed) + "," +
-           format_double(e.mean_return) + "," + format_double(e.std_return) + "," + std::to_string(e.returns.size()) + "," +
-           format_double(e.mean_length) + "\n";
+    return csv_row(c_.setting, length_tag(L), policy, c_.fit.seed, e.mean_return, e.std_return, e.returns.size(),
+                   e.mean_length);
   }
 
   // The rollout MSE of `model` on raw windows, in the model's coordinates and in raw units.
@@ -333,9 +330,7 @@ class Adaptation {
       const auto [model_mse, raw_mse] = rollout_errors(m, d.val);
       logger()->info("data efficiency {}: {} on {} transitions, validation rollout MSE {:.5g} (raw units {:.5g})", tag,
                      model, train_w.size() * train_w.length(), model_mse, raw_mse);
-      rows += length_tag(L) + "," + model + "," + std::to_string(train_w.size()) + "," +
-              std::to_string(train_w.size() * train_w.length()) + "," + std::to_string(updates) + "," +
-              format_double(model_mse) + "," + format_double(raw_mse) + "\n";
+      rows += csv_row(length_tag(L), model, train_w.size(), train_w.size() * train_w.length(), updates, model_mse, raw_mse);
     };
     // The augmented model exactly as the ode cell at this length trains it (its losses are
     // that cell's, not logged twice).
@@ -345,7 +340,7 @@ class Adaptation {
     row("augmented", d.train, augmented_updates, *augmented);
     // N-ODEs from scratch on the same 2k and on far more target data (the source protocol).
     auto scratch = [&](const std::string& name, const train::WindowSet& train_w, const train::FitConfig& fit) {
-      auto gen = nn::make_generator(stream(c_.fit.seed, tag + "/" + name));
+      auto gen = nn::make_generator(Rng::derive_seed(c_.fit.seed, tag + "/" + name));
       auto m = std::make_shared<dynamics::NeuralOde>(dims_, c_.fit.ode);
       nn::init_default(*m, gen);
       const auto stats = train::window_standardizer(train_w);
@@ -357,7 +352,7 @@ class Adaptation {
       row(name, train_w, report.updates, *m);
     };
     scratch("scratch-small", d.train, c_.remap_fit);
-    auto env = target_env(L, stream(c_.fit.seed, tag + "/large.env"));
+    auto env = target_env(L, Rng::derive_seed(c_.fit.seed, tag + "/large.env"));
     Rng rng = Rng::derive(c_.fit.seed, tag + "/large");
     scratch("scratch-large", train::collect_random_windows(*env, c_.data_efficiency.large_windows, c_.target_data.window, rng),
             c_.fit.ode_fit);
@@ -459,7 +454,7 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
     sources.ensemble = std::make_unique<FittedModels>(ens_config, spec);
     fit_or_load(*sources.ensemble, *env, source_dir / "source-ensemble.pt", source_metrics, source_metrics_file, reuse);
   }
-  sources.policy = std::make_unique<agents::Sac>(agents::SacDims::from_env(spec), c.sac, stream(c.fit.seed, "source.sac.init"));
+  sources.policy = std::make_unique<agents::Sac>(agents::SacDims::from_env(spec), c.sac, Rng::derive_seed(c.fit.seed, "source.sac.init"));
   const auto policy_file = source_dir / "sac-source.pt";
   if (std::filesystem::exists(policy_file)) {
     sources.policy->load(policy_file);
@@ -468,10 +463,10 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
   } else {
     if (reuse) throw BadInput("source policy '" + policy_file.string() + "' does not exist");
     const Activity training("source policy");
-    auto train_env = envs::make_env(c.fit.env, c.fit.env_options, stream(c.fit.seed, "source.sac.env"));
-    auto eval_env = envs::make_env(c.fit.env, c.fit.env_options, stream(c.fit.seed, "source.sac.eval"));
+    auto train_env = envs::make_env(c.fit.env, c.fit.env_options, Rng::derive_seed(c.fit.seed, "source.sac.env"));
+    auto eval_env = envs::make_env(c.fit.env, c.fit.env_options, Rng::derive_seed(c.fit.seed, "source.sac.eval"));
     auto loop = c.source_loop;
-    loop.seed = stream(c.fit.seed, "source.sac.loop");
+    loop.seed = Rng::derive_seed(c.fit.seed, "source.sac.loop");
     MetricsLog m;
     const auto r = agents::train_sac_cartpole(*sources.policy, *train_env, *eval_env, loop, &m);
     for (const auto& row : m.rows()) source_metrics.add(row.step, "source-sac." + row.phase, row.metric, row.value);

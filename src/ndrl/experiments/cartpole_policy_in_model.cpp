@@ -103,11 +103,9 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
       for (const auto& row : policy_metrics.rows()) metrics.add(row.step, "sac-" + policy + "." + row.phase, row.metric, row.value);
       std::string rows;
       for (std::size_t e = 0; e < result.final_eval.returns.size(); ++e)
-        rows += policy + "," + std::to_string(e) + "," + format_double(result.final_eval.returns[e]) + "," +
-                std::to_string(result.final_eval.lengths[e]) + "," + std::to_string(seed) + "\n";
-      rows += "#summary," + format_double(result.final_eval.mean_return) + "," + format_double(result.final_eval.std_return) +
-              "," + std::to_string(result.final_eval.returns.size()) + "," + std::to_string(result.env_steps) + "," +
-              std::to_string(result.updates) + "\n";
+        rows += csv_row(policy, e, result.final_eval.returns[e], result.final_eval.lengths[e], seed);
+      rows += csv_row("#summary", result.final_eval.mean_return, result.final_eval.std_return,
+                      result.final_eval.returns.size(), result.env_steps, result.updates);
       nn::Checkpoint step;
       agent.add_to(step, "sac");  // as Sac::save, with the metrics
       save_step(step, agent_file, metrics, dir.file("metrics.csv"));

@@ -100,9 +100,9 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
     const auto a = p.contiguous();
     for (int w = 0; w < c.eval_windows; ++w)
       for (int t = 0; t < T; ++t) {
-        paths_csv += source + "," + std::to_string(w) + "," + std::to_string(t);
-        for (int d = 0; d < spec.obs_dim; ++d) paths_csv += "," + format_float(a[w][t][d].item<float>());
-        paths_csv += "\n";
+        std::vector<float> values;
+        for (int d = 0; d < spec.obs_dim; ++d) values.push_back(a[w][t][d].item<float>());
+        paths_csv += csv_row(source, w, t, values);
       }
   }
   write_file_atomic(dir.file("paths.csv"), paths_csv);
@@ -119,10 +119,9 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
         const auto x = column(real_std, t, d), y = column(paths[m].second, t, d);
         const auto w1 = stats::bootstrap(&stats::wasserstein1, x, y, c.bootstrap_resamples, c.confidence, boot);
         const auto en = stats::bootstrap(&stats::energy_distance, x, y, c.bootstrap_resamples, c.confidence, boot);
-        match += paths[m].first + "," + std::to_string(d) + "," + spec.obs_labels[static_cast<std::size_t>(d)] + "," +
-                 std::to_string(t) + "," + format_double(static_cast<double>(t) / (T - 1)) + "," +
-                 format_double(w1.estimate) + "," + format_double(w1.low) + "," + format_double(w1.high) + "," + format_double(w1.bias) + "," +
-                 format_double(en.estimate) + "," + format_double(en.low) + "," + format_double(en.high) + "\n";
+        match += csv_row(paths[m].first, d, spec.obs_labels[static_cast<std::size_t>(d)], t,
+                         static_cast<double>(t) / (T - 1), w1.estimate, w1.low, w1.high, w1.bias, en.estimate, en.low,
+                         en.high);
         log->info("{} {:<9} t={:>2}: W1 {:.4f} [{:.4f}, {:.4f}]  energy {:.4f}", paths[m].first,
                   spec.obs_labels[static_cast<std::size_t>(d)], t, w1.estimate, w1.low, w1.high, en.estimate);
       }

@@ -379,10 +379,11 @@ void run_sample(const std::filesystem::path& run_dir, const SampleOptions& optio
   for (int j = 0; j < A; ++j) text += ",action_" + std::to_string(j);
   text += "\n";
   auto row = [&](const char* source, int e, int t, const float* obs, const float* act) {
-    text += std::string(source) + "," + std::to_string(e) + "," + std::to_string(t);
-    for (int j = 0; j < S; ++j) text += "," + format_float(obs[j]);
-    for (int j = 0; j < A; ++j) text += act ? "," + format_float(act[j]) : std::string(",");
-    text += "\n";
+    const std::vector<float> o(obs, obs + S);
+    if (act)
+      text += csv_row(source, e, t, o, std::vector<float>(act, act + A));
+    else
+      text += csv_cells(source, e, t, o) + std::string(static_cast<std::size_t>(A), ',') + "\n";  // no action: empty cells
   };
   for (int e = 0; e < E; ++e) {
     envs::Obs obs = e == 0 ? env->reset(options.seed) : env->reset();

@@ -17,6 +17,7 @@
 #include "ndrl/core/run_dir.hpp"
 #include "ndrl/core/torch_runtime.hpp"
 #include "ndrl/envs/registry.hpp"
+#include "ndrl/envs/tensor_io.hpp"
 #include "ndrl/experiments/registry.hpp"
 #include "ndrl/nn/checkpoint.hpp"
 #include "ndrl/nn/init.hpp"
@@ -79,17 +80,6 @@ double energy_distance(const at::Tensor& x, const at::Tensor& y) {
 
 namespace {
 
-std::uint64_t stream(std::uint64_t seed, const std::string& name) { return Rng::derive(seed, name).next_u64(); }
-
-at::Tensor as_row(const envs::Obs& obs) {  // [1, S], a copy
-  return torch::from_blob(const_cast<float*>(obs.data()), {1, static_cast<std::int64_t>(obs.size())}, torch::kFloat).clone();
-}
-
-envs::Action to_action(const at::Tensor& row) {
-  const auto a = row.contiguous();
-  return {a.data_ptr<float>(), a.data_ptr<float>() + a.numel()};
-}
-
 // Everything that changes while the experiment runs, with its checkpoint.
 struct Progress {
   int epochs_done = 0;
@@ -110,7 +100,7 @@ class PlanningRun {
         train_buf_(c.model_buffer_capacity, c.fit.data.window, spec_.obs_dim, spec_.act_dim),
         val_buf_(c.model_buffer_capacity, c.fit.data.window, spec_.obs_dim, spec_.act_dim),
         replay_(c.method == "mbpo" ? c.mbpo.env_pool_capacity : c.sac.buffer_capacity, spec_.obs_dim, spec_.act_dim),
-        agent_(agents::SacDims::from_env(spec_), c.sac, stream(seed_, "sac.init")),
+        agent_(agents::SacDims::from_env(spec_), c.sac, Rng::derive_seed(seed_, "sac.init")),
         task_(spec_, envs::TaskOptions{}) {
     if (c.method != "sac") models_ = std::make_unique<FittedModels>(c.fit, spec_);
     if (c.planning_model()) planner_ = std::make_unique<agents::MpcPlanner>(c.planning, spec_);
@@ -128,7 +118,7 @@ class PlanningRun {
     for (int i = progress_.epochs_done; i < c_.epochs; ++i) {
       const Activity in_epoch("epoch " + std::to_string(i + 1) + " of " + std::to_string(c_.epochs));
       const auto start = std::chrono::steady_clock::now();
-      auto gen = nn::make_generator(stream(seed_, "epoch." + std::to_string(i) + ".torch"));
+      auto gen = nn::make_generator(Rng::derive_seed(seed_, "epoch." + std::to_string(i) + ".torch"));
       Rng rng = Rng::derive(seed_, "epoch." + std::to_string(i));
       if (planner_)
         models_->train_round(train_buf_.all(), val_buf_.all(), {}, stats_.snapshot(spec_.act_dim), i, metrics_, gen);
@@ -156,7 +146,7 @@ class PlanningRun {
   // model-free SAC gets them as replay data instead).
   void warm_up() {
     Rng rng = Rng::derive(seed_, "warmup");
-    env_->reset(stream(seed_, "warmup.env"));
+    env_->reset(Rng::derive_seed(seed_, "warmup.env"));
     const bool to_replay = c_.method == "sac";
     const train::StepCallback push = [&](const envs::Obs& o, const envs::Action& a, const envs::StepResult& r) {
       if (to_replay) replay_.push(o, a, r.reward, r.obs, r.terminated);
@@ -175,7 +165,7 @@ class PlanningRun {
     while (steps < c_.epoch_length) {
       const int cap = std::min(c_.max_episode_steps, c_.epoch_length - steps);
       train::Episode ep;
-      envs::Obs o = first ? env_->reset(stream(seed_, "epoch." + std::to_string(epoch) + ".env")) : env_->reset();
+      envs::Obs o = first ? env_->reset(Rng::derive_seed(seed_, "epoch." + std::to_string(epoch) + ".env")) : env_->reset();
       first = false;
       ep.obs.push_back(o);
       dynamics::ModelState state;
@@ -185,7 +175,7 @@ class PlanningRun {
       for (int t = 0; t < cap; ++t) {
         stats_.push(o);  // o_t, before it is normalised for this step
         const auto st = stats_.snapshot(spec_.act_dim);
-        const auto s = st.obs_to_model(as_row(o));  // [1, S]
+        const auto s = st.obs_to_model(envs::obs_row(o));  // [1, S]
         at::Tensor a;
         if (model) {
           torch::NoGradGuard no_grad;
@@ -195,7 +185,7 @@ class PlanningRun {
         } else {
           a = agent_.act(s, agents::ActMode::stochastic, gen);
         }
-        const envs::Action action = to_action(a);
+        const envs::Action action = envs::to_action(a);
         const auto r = env_->step(action);
         if (model) {
           torch::NoGradGuard no_grad;
@@ -249,10 +239,10 @@ class PlanningRun {
   // MBPO's env pool starts with the untrained actor's stochastic samples (spec §9.4), on raw
   // observations, episodes reset when done.
   void explore() {
-    auto gen = nn::make_generator(stream(seed_, "explore.torch"));
-    envs::Obs o = env_->reset(stream(seed_, "explore.env"));
+    auto gen = nn::make_generator(Rng::derive_seed(seed_, "explore.torch"));
+    envs::Obs o = env_->reset(Rng::derive_seed(seed_, "explore.env"));
     for (int t = 0; t < c_.mbpo.exploration_steps; ++t) {
-      const auto a = to_action(agent_.act(as_row(o), agents::ActMode::stochastic, gen));
+      const auto a = envs::to_action(agent_.act(envs::obs_row(o), agents::ActMode::stochastic, gen));
       const auto r = env_->step(a);
       push_env_pool(o, a, r);
       o = r.terminated || r.truncated ? env_->reset() : r.obs;
@@ -274,7 +264,7 @@ class PlanningRun {
     const auto capacity = agents::model_pool_capacity(c_.mbpo, horizon, c_.epoch_length);
     if (!model_pool_) model_pool_ = std::make_unique<agents::ReplayBuffer>(capacity, spec_.obs_dim, spec_.act_dim);
     if (model_pool_->capacity() != capacity) model_pool_ = std::make_unique<agents::ReplayBuffer>(model_pool_->resized(capacity));
-    envs::Obs o = env_->reset(stream(seed_, "epoch." + std::to_string(epoch) + ".env"));
+    envs::Obs o = env_->reset(Rng::derive_seed(seed_, "epoch." + std::to_string(epoch) + ".env"));
     std::int64_t epoch_updates = 0;
     double episode_return = 0.0;
     int episode_length = 0;
@@ -292,7 +282,7 @@ class PlanningRun {
                      fit.holdout_mse.empty() ? 0.0 : *std::min_element(fit.holdout_mse.begin(), fit.holdout_mse.end()));
         metrics_.add(progress_.env_steps, "mbpo", "rollout_transitions", static_cast<double>(rollout.transitions));
       }
-      const auto a = to_action(agent_.act(as_row(o), agents::ActMode::stochastic, gen));
+      const auto a = envs::to_action(agent_.act(envs::obs_row(o), agents::ActMode::stochastic, gen));
       const auto r = env_->step(a);
       push_env_pool(o, a, r);
       ++progress_.env_steps;
@@ -325,14 +315,13 @@ class PlanningRun {
   // statistics (not updated; MBPO: raw), no planning; episodes run together, each in its own env.
   double evaluate(int epoch) {
     const auto st = mbpo() ? nn::Standardizer::identity(spec_.obs_dim, spec_.act_dim) : stats_.snapshot(spec_.act_dim);
-    const std::uint64_t base = stream(seed_, "eval." + std::to_string(epoch));
+    const std::uint64_t base = Rng::derive_seed(seed_, "eval." + std::to_string(epoch));
     const auto e = agents::evaluate_batched(
         [&](const at::Tensor& obs) { return agent_.act(st.obs_to_model(obs), agents::ActMode::deterministic); },
-        [&](int k) { return envs::make_env(c_.fit.env, c_.fit.env_options, stream(base, std::to_string(k))); },
+        [&](int k) { return envs::make_env(c_.fit.env, c_.fit.env_options, Rng::derive_seed(base, std::to_string(k))); },
         c_.eval_episodes);
     for (std::size_t k = 0; k < e.returns.size(); ++k)
-      eval_rows_.push_back(std::to_string(progress_.env_steps) + "," + std::to_string(k) + "," + format_double(e.returns[k]) +
-                           "," + std::to_string(e.lengths[k]) + "," + std::to_string(seed_));
+      eval_rows_.push_back(csv_cells(progress_.env_steps, k, e.returns[k], e.lengths[k], seed_));
     metrics_.add(progress_.env_steps, "eval", "mean_return", e.mean_return);
     metrics_.add(progress_.env_steps, "eval", "std_return", e.std_return);
     return e.mean_return;
@@ -362,10 +351,9 @@ class PlanningRun {
       metrics_.add(progress_.env_steps, "prediction", "energy_distance_" + format_double(fraction), energy);
       for (const auto& [source, x] : {std::pair<const char*, at::Tensor>{"real", r}, {"model", p}})
         for (std::int64_t w = 0; w < n; ++w) {
-          text += std::string(source) + "," + std::to_string(w) + "," + format_double(fraction) + "," + std::to_string(t) +
-                  "," + format_double(energy);
-          for (int j = 0; j < S; ++j) text += "," + format_float(x[w][j].item<float>());
-          text += "\n";
+          std::vector<float> values;
+          for (int j = 0; j < S; ++j) values.push_back(x[w][j].item<float>());
+          text += csv_row(source, w, fraction, t, energy, values);
         }
     }
     write_file_atomic(dir_.file("predictions.csv"), text);

@@ -152,17 +152,14 @@ SweepSummary summarise_cells(const std::vector<GroupedMetrics>& cells, const Swe
 std::string SweepSummary::summary_csv() const {
   std::string csv = "group,metric,n_seeds,mean,std,iqm,iqm_low,iqm_high\n";
   for (const auto& r : summary)
-    csv += csv_field(r.group) + "," + csv_field(r.metric) + "," + std::to_string(r.n_seeds) + "," + format_double(r.mean) +
-           "," + format_double(r.std) + "," + format_double(r.iqm) + "," + format_double(r.iqm_low) + "," +
-           format_double(r.iqm_high) + "\n";
+    csv += csv_row(r.group, r.metric, r.n_seeds, r.mean, r.std, r.iqm, r.iqm_low, r.iqm_high);
   return csv;
 }
 
 std::string SweepSummary::curves_csv() const {
   std::string csv = "group,metric,x,n_seeds,mean,std\n";
   for (const auto& r : curves)
-    csv += csv_field(r.group) + "," + csv_field(r.metric) + "," + format_double(r.x) + "," + std::to_string(r.n_seeds) +
-           "," + format_double(r.mean) + "," + format_double(r.std) + "\n";
+    csv += csv_row(r.group, r.metric, r.x, r.n_seeds, r.mean, r.std);
   return csv;
 }
 

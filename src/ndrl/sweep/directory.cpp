@@ -127,9 +127,8 @@ void Sweep::write_index() const {
   std::string csv = "cell,dir,config,overrides,status,exit_code,attempt,elapsed_s\n";
   for (const auto& cell : cells) {
     const CellStatus s = read_cell_status(cell_dir(cell));
-    csv += std::to_string(cell.index) + "," + csv_field("cells/" + cell.name) + "," + csv_field(index_config(cell)) +
-           "," + csv_field(cell.label()) + "," + state_name(s.state) + "," + std::to_string(s.exit_code) + "," +
-           std::to_string(s.attempt) + "," + format_double(std::round(elapsed_s(s) * 10) / 10) + "\n";
+    csv += csv_row(cell.index, "cells/" + cell.name, index_config(cell), cell.label(), state_name(s.state), s.exit_code,
+                   s.attempt, std::round(elapsed_s(s) * 10) / 10);
   }
   write_file_atomic(dir / "sweep.csv", csv);
 }

@@ -79,7 +79,7 @@ int submit_sweep_slurm(const Sweep& sweep, const SlurmOptions& options) {
   write_file_atomic(slurm_dir / "job_id", job_id + "\n");
   const fs::path history = slurm_dir / "submissions.csv";
   std::string log = fs::exists(history) ? read_file(history) : "job_id,submitted_unix,cells\n";
-  log += job_id + "," + format_double(std::round(now_unix())) + "," + std::to_string(todo.size()) + "\n";
+  log += csv_row(job_id, std::round(now_unix()), todo.size());
   write_file_atomic(history, log);
   std::printf("submitted Slurm job %s: %zu array tasks, at most %d at once; `ndrl sweep status %s` follows it\n",
               job_id.c_str(), todo.size(), sweep.spec.resources.max_parallel, sweep.dir.c_str());
