@@ -1,4 +1,4 @@
-# Libraries, one way down: core <- envs <- (torch-facing) ndrl_torch.
+# Libraries, one way down: core <- envs <- (torch-facing) ndrl_torch; core <- sweep.
 # The torch header is the build's cost driver (20-28 s per unit), so only ndrl_torch sees it,
 # through one precompiled header.
 
@@ -23,10 +23,18 @@ add_library(ndrl_envs STATIC
   ndrl/envs/cartpole.cpp
   ndrl/envs/env.cpp
   ndrl/envs/mujoco_env.cpp
+  ndrl/envs/task_facts.cpp
   ndrl/envs/registry.cpp
   ndrl/envs/rollout.cpp)
 target_link_libraries(ndrl_envs PUBLIC ndrl_core mujoco::mujoco)
 target_compile_options(ndrl_envs PRIVATE ${NDRL_WARNINGS})
+
+# Sweeps: grid files, the sweep directory, the local and Slurm launchers, status and the
+# summary across seeds. No LibTorch: it starts `ndrl run` processes and reads their files.
+file(GLOB NDRL_SWEEP_SOURCES CONFIGURE_DEPENDS ndrl/sweep/*.cpp)
+add_library(ndrl_sweep STATIC ${NDRL_SWEEP_SOURCES})
+target_link_libraries(ndrl_sweep PUBLIC ndrl_core)
+target_compile_options(ndrl_sweep PRIVATE ${NDRL_WARNINGS})
 
 # Every torch-facing folder: new files join by being there (CONFIGURE_DEPENDS re-globs).
 file(GLOB NDRL_TORCH_SOURCES CONFIGURE_DEPENDS
@@ -34,6 +42,7 @@ file(GLOB NDRL_TORCH_SOURCES CONFIGURE_DEPENDS
 add_library(ndrl_torch STATIC
   ndrl/core/torch_runtime.cpp
   ndrl/envs/task_fns.cpp
+  ndrl/envs/tensor_io.cpp
   ${NDRL_TORCH_SOURCES})
 target_link_libraries(ndrl_torch PUBLIC ndrl_envs ${TORCH_LIBRARIES} ${DNNL_LIBRARY} ${CMAKE_DL_LIBS})
 target_include_directories(ndrl_torch PRIVATE ${DNNL_INCLUDE_DIR})

@@ -52,6 +52,7 @@ class LatentOde : public TransitionModel {
  public:
   LatentOde(ModelDims dims, const LatentOdeConfig& config);
   std::string kind() const override { return "lode"; }
+  bool latent() const override { return true; }
   int latent_dim() const { return config_.latent_dim; }
 
   // The posterior q(z0 | window) from obs [B, T, S] and actions [B, T, A]: the GRU reads
@@ -81,6 +82,8 @@ class LatentOde : public TransitionModel {
   torch::nn::Linear transform_{nullptr};
   nn::Mlp field_{nullptr};
   torch::nn::Linear emission_{nullptr};
+  // Without gradients: the transform and the emission as fused, packed layers (nn/fused.hpp).
+  std::shared_ptr<nn::FusedMlp> fused_transform_, fused_emission_;
 };
 
 }  // namespace ndrl::dynamics

@@ -37,6 +37,8 @@ class LatentSde : public TransitionModel {
  public:
   LatentSde(std::shared_ptr<LatentOde> drift, const LatentSdeConfig& config);
   std::string kind() const override { return "lsde"; }
+  bool latent() const override { return true; }
+  bool stochastic() const override { return true; }
 
   // The drift's prior start {obs, z0}.
   ModelState init(const at::Tensor& obs, c10::optional<at::Generator> gen) override;
@@ -64,6 +66,7 @@ class LatentSde : public TransitionModel {
   std::shared_ptr<LatentOde> drift_;
   nn::Mlp diffusion_{nullptr};
   torch::nn::Linear emission_{nullptr};
+  std::shared_ptr<nn::FusedMlp> fused_emission_;  // E_sigma without gradients (nn/fused.hpp)
   at::Tensor clip_low_, clip_high_;
 };
 
