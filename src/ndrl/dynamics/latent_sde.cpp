@@ -19,7 +19,7 @@ void LatentSdeConfig::validate(const std::string& prefix) const {
 }
 
 LatentSde::LatentSde(std::shared_ptr<LatentOde> drift, const LatentSdeConfig& config)
-    : TransitionModel(drift->dims()),
+    : SdeModel(drift->dims()),
       config_(config),
       drift_(std::move(drift)),
       fused_emission_(std::make_shared<nn::FusedMlp>()) {
@@ -30,8 +30,9 @@ LatentSde::LatentSde(std::shared_ptr<LatentOde> drift, const LatentSdeConfig& co
       "diffusion", nn::Mlp(nn::MlpSpec::uniform(A + S + L, L, config_.width, config_.n_hidden,
                                                 nn::parse_activation(config_.activation, "model.lsde.activation"))));
   emission_ = register_module("emission", torch::nn::Linear(L, S));
-  clip_low_ = register_buffer("clip_low", torch::full({S}, -std::numeric_limits<float>::infinity()));
-  clip_high_ = register_buffer("clip_high", torch::full({S}, std::numeric_limits<float>::infinity()));
+  add_generator_part(diffusion_.ptr());
+  add_generator_part(emission_.ptr());
+  register_clip_bounds();
 }
 
 ModelState LatentSde::init(const at::Tensor& obs, c10::optional<at::Generator> gen) { return drift_->init(obs, gen); }
@@ -54,30 +55,12 @@ ModelState LatentSde::step(const ModelState& state, const at::Tensor& action, c1
     z_next = z_next + diffusion(action, state.obs, z) * (std::sqrt(dims().dt_s) * eps);
   }
   auto s = emit(z_next);
-  if (config_.clip) s = torch::max(torch::min(s, clip_high_), clip_low_);
+  if (config_.clip) s = clip(s);
   return {s, z_next};
 }
 
 ModelState LatentSde::filter(const ModelState& state, const at::Tensor& real_obs, const at::Tensor& action) {
   return drift_->filter(state, real_obs, action);
-}
-
-void LatentSde::set_clip_bounds(const at::Tensor& low, const at::Tensor& high) {
-  torch::NoGradGuard no_grad;
-  clip_low_.copy_(low);
-  clip_high_.copy_(high);
-}
-
-std::vector<at::Tensor> LatentSde::generator_parameters() {
-  auto params = diffusion_->parameters();
-  const auto e = emission_->parameters();
-  params.insert(params.end(), e.begin(), e.end());
-  return params;
-}
-
-void LatentSde::init_generator(at::Generator& gen) {
-  nn::init_default(*diffusion_, gen);
-  nn::init_default(*emission_, gen);
 }
 
 }  // namespace ndrl::dynamics

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ndrl/dynamics/latent_ode.hpp"
+#include "ndrl/dynamics/sde_model.hpp"
 
 namespace ndrl::dynamics {
 
@@ -33,12 +34,11 @@ struct LatentSdeConfig {
   void validate(const std::string& prefix) const;
 };
 
-class LatentSde : public TransitionModel {
+class LatentSde : public SdeModel {
  public:
   LatentSde(std::shared_ptr<LatentOde> drift, const LatentSdeConfig& config);
   std::string kind() const override { return "lsde"; }
   bool latent() const override { return true; }
-  bool stochastic() const override { return true; }
 
   // The drift's prior start {obs, z0}.
   ModelState init(const at::Tensor& obs, c10::optional<at::Generator> gen) override;
@@ -51,12 +51,7 @@ class LatentSde : public TransitionModel {
   at::Tensor diffusion(const at::Tensor& action, const at::Tensor& obs, const at::Tensor& latent);
   // E_sigma(z) -> [B, S], unclipped.
   at::Tensor emit(const at::Tensor& latent);
-  // Sets the clip range [S] (from the normalised training windows); +-inf (no clamp) until set.
-  void set_clip_bounds(const at::Tensor& low, const at::Tensor& high);
-  // The parameters the GAN trains: g and E_sigma.
-  std::vector<at::Tensor> generator_parameters();
-  // Default (PyTorch) initialisation of g and E_sigma only; the drift keeps its weights.
-  void init_generator(at::Generator& gen);
+  // Its generator parts (SdeModel: what the GAN trains, clip bounds): g, then E_sigma.
 
   std::shared_ptr<LatentOde> drift_model() const { return drift_; }
   const LatentSdeConfig& config() const { return config_; }
@@ -67,7 +62,6 @@ class LatentSde : public TransitionModel {
   nn::Mlp diffusion_{nullptr};
   torch::nn::Linear emission_{nullptr};
   std::shared_ptr<nn::FusedMlp> fused_emission_;  // E_sigma without gradients (nn/fused.hpp)
-  at::Tensor clip_low_, clip_high_;
 };
 
 }  // namespace ndrl::dynamics

@@ -19,7 +19,7 @@ void NeuralSdeConfig::validate(const std::string& prefix) const {
 }
 
 NeuralSde::NeuralSde(std::shared_ptr<NeuralOde> drift, const NeuralSdeConfig& config)
-    : TransitionModel(drift->dims()), config_(config), drift_(std::move(drift)) {
+    : SdeModel(drift->dims()), config_(config), drift_(std::move(drift)) {
   config_.validate("model.sde");
   const auto& d = dims();
   register_module("drift", drift_);
@@ -29,33 +29,13 @@ NeuralSde::NeuralSde(std::shared_ptr<NeuralOde> drift, const NeuralSdeConfig& co
   if (config_.projection)
     projection_ = register_module("projection", nn::Mlp(nn::MlpSpec::uniform(d.obs_dim, d.obs_dim, config.projection_width,
                                                                               1, nn::Activation::leaky_relu)));
-  // +-inf until set from data: clamping to them is the identity.
-  clip_low_ = register_buffer("clip_low", torch::full({d.obs_dim}, -std::numeric_limits<float>::infinity()));
-  clip_high_ = register_buffer("clip_high", torch::full({d.obs_dim}, std::numeric_limits<float>::infinity()));
+  add_generator_part(diffusion_.ptr());
+  if (projection_) add_generator_part(projection_.ptr());
+  register_clip_bounds();
 }
 
 at::Tensor NeuralSde::diffusion(const at::Tensor& action, const at::Tensor& obs) {
   return diffusion_->forward(torch::cat({action, obs}, -1));
-}
-
-void NeuralSde::set_clip_bounds(const at::Tensor& low, const at::Tensor& high) {
-  torch::NoGradGuard no_grad;
-  clip_low_.copy_(low);
-  clip_high_.copy_(high);
-}
-
-void NeuralSde::init_generator(at::Generator& gen) {
-  nn::init_default(*diffusion_, gen);
-  if (projection_) nn::init_default(*projection_, gen);
-}
-
-std::vector<at::Tensor> NeuralSde::generator_parameters() {
-  auto params = diffusion_->parameters();
-  if (projection_) {
-    auto p = projection_->parameters();
-    params.insert(params.end(), p.begin(), p.end());
-  }
-  return params;
 }
 
 ModelState NeuralSde::step(const ModelState& state, const at::Tensor& action, c10::optional<at::Generator> gen) {
@@ -72,7 +52,7 @@ ModelState NeuralSde::step(const ModelState& state, const at::Tensor& action, c1
     s = euler_maruyama_step([&](const at::Tensor& y) { return drift_->drift(action, y); },
                             [&](const at::Tensor& y) { return diffusion(action, y); }, s, h, eps);
   }
-  if (config_.clip) s = torch::max(torch::min(s, clip_high_), clip_low_);
+  if (config_.clip) s = clip(s);
   if (projection_) return {projection_->forward(s), s};
   return {s, {}};
 }

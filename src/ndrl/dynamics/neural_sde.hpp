@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ndrl/dynamics/neural_ode.hpp"
+#include "ndrl/dynamics/sde_model.hpp"
 
 namespace ndrl::dynamics {
 
@@ -34,22 +35,16 @@ struct NeuralSdeConfig {
   void validate(const std::string& prefix) const;
 };
 
-class NeuralSde : public TransitionModel {
+class NeuralSde : public SdeModel {
  public:
   NeuralSde(std::shared_ptr<NeuralOde> drift, const NeuralSdeConfig& config);
   std::string kind() const override { return "sde"; }
-  bool stochastic() const override { return true; }
 
   ModelState step(const ModelState& state, const at::Tensor& action, c10::optional<at::Generator> gen) override;
 
   at::Tensor diffusion(const at::Tensor& action, const at::Tensor& obs);
-  // Sets the clip range [S] (from the normalised training windows).
-  void set_clip_bounds(const at::Tensor& low, const at::Tensor& high);
-  // The parameters the GAN trains: diffusion (and projection).
-  std::vector<at::Tensor> generator_parameters();
-  // Default (PyTorch) initialisation of the diffusion (and projection) from `gen`; the drift
-  // keeps its weights.
-  void init_generator(at::Generator& gen);
+  // Its generator parts (SdeModel: what the GAN trains, clip bounds): the diffusion, then the
+  // projection when there is one.
   std::shared_ptr<NeuralOde> drift_model() const { return drift_; }
   const NeuralSdeConfig& config() const { return config_; }
 
@@ -58,7 +53,6 @@ class NeuralSde : public TransitionModel {
   std::shared_ptr<NeuralOde> drift_;
   nn::Mlp diffusion_{nullptr};
   nn::Mlp projection_{nullptr};
-  at::Tensor clip_low_, clip_high_;
 };
 
 }  // namespace ndrl::dynamics
