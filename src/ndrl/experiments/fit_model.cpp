@@ -347,8 +347,12 @@ void run_fit_model(const FitModelConfig& c, const std::filesystem::path& out) {
   models.fit(*env, metrics);
   metrics.write(dir.file("metrics.csv"));
   models.checkpoint().save(model_checkpoint(out));
-  write_file_atomic(dir.checkpoints() / "manifest.yaml",
-                    "latest: model.pt\nkind: " + models.top->kind() + "\nenv: " + c.env + "\nphase: done\n");
+  YAML::Node manifest(YAML::NodeType::Map);
+  manifest["latest"] = "model.pt";
+  manifest["kind"] = models.top->kind();
+  manifest["env"] = c.env;
+  manifest["phase"] = "done";
+  write_file_atomic(dir.checkpoints() / "manifest.yaml", yaml_text(manifest));
   logger()->info("wrote {} and {}", dir.file("metrics.csv").string(), model_checkpoint(out).string());
 }
 

@@ -398,11 +398,13 @@ class PlanningRun {
     state.add("stats.m2", stats_m2);
     state.add("counters", counters);
     state.save(checkpoint("state", e));
-    write_file_atomic(dir_.checkpoints() / "manifest.yaml",
-                      "epochs_done: " + std::to_string(e) + "\nstate: state-" + std::to_string(e) + ".pt\n" +
-                          (models_ ? "models: models-" + std::to_string(e) + ".pt\n" : std::string()) +
-                          "model_pool: " + (model_pool_ ? "true" : "false") + "\nphase: " +
-                          (e == c_.epochs ? "done" : "running") + "\n");
+    YAML::Node manifest(YAML::NodeType::Map);
+    manifest["epochs_done"] = e;
+    manifest["state"] = "state-" + std::to_string(e) + ".pt";
+    if (models_) manifest["models"] = "models-" + std::to_string(e) + ".pt";
+    manifest["model_pool"] = model_pool_ != nullptr;
+    manifest["phase"] = e == c_.epochs ? "done" : "running";
+    write_file_atomic(dir_.checkpoints() / "manifest.yaml", yaml_text(manifest));
     for (int old = 0; old < e; ++old)
       for (const char* what : {"state", "models"}) std::filesystem::remove(checkpoint(what, old));
   }
