@@ -6,8 +6,9 @@
 // - BM_LoopWithRound/hopper/<method>: the config's own warm-up (1,500 + 1,000 steps) and its
 //   full first model round (the fit to early stopping, every GAN iteration; MBPO's ensemble
 //   refits every 250 steps of the epoch), 1 thread. s_per_1000_steps_with_round spreads a
-//   planner's round over the 5,000 steps of a real epoch, and counts MBPO's refits as they come. Later rounds fit on a larger buffer and cost more; a real run's metrics.csv holds
-//   each epoch's (time/seconds_per_1000_steps, time/model_seconds).
+//   planner's round over the 5,000 steps of a real epoch, and counts MBPO's refits as they come.
+//   Later rounds cost otherwise (a larger buffer, fewer GAN iterations); a real run's metrics.csv
+//   holds each epoch's (time/seconds_per_1000_steps, time/model_seconds).
 //   build/release/bin/bench_loop --benchmark_filter=hopper
 #include <benchmark/benchmark.h>
 #include <unistd.h>
