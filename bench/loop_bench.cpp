@@ -1,6 +1,7 @@
 // End-to-end env steps per second of each mujoco-planning method: one real epoch of the loop
 // (counted env steps with the method's actions, one SAC update per step, MBPO's model rollouts
-// and updates) at the configs' K, H and network sizes.
+// and updates) at the configs' K, H and network sizes, driven through the loop's own phases
+// (src/ndrl/loop/phases.hpp) on a RunState, the evaluation left out.
 // - BM_Loop/<env>/<method>/threads:N: after a short warm-up, with the model round before the
 //   epoch cut (2 model epochs, 20 GAN iterations) and timed apart: the loop's own cost.
 // - BM_LoopWithRound/hopper/<method>: the config's own warm-up (1,500 + 1,000 steps) and its
@@ -11,43 +12,47 @@
 //   holds each epoch's (time/seconds_per_1000_steps, time/model_seconds).
 //   build/release/bin/bench_loop --benchmark_filter=hopper
 #include <benchmark/benchmark.h>
-#include <unistd.h>
 
-#include <filesystem>
 #include <string>
-#include <vector>
 
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/files.hpp"
-#include "ndrl/core/metrics.hpp"
 #include "ndrl/core/log.hpp"
-#include "ndrl/experiments/registry.hpp"
+#include "ndrl/core/torch_runtime.hpp"
+#include "ndrl/experiments/mujoco_planning.hpp"
+#include "ndrl/loop/phases.hpp"
 
 namespace {
+
+namespace loop = ndrl::loop;
 
 void Loop(benchmark::State& state, const std::string& setting, const std::string& method, int steps, int threads,
           bool full_round = false) {
   ndrl::init_logging("warn");
-  const auto dir = std::filesystem::temp_directory_path() / ("ndrl_bench_loop_" + std::to_string(::getpid()));
+  auto config = ndrl::Config::from_file(ndrl::data_path("configs/mujoco/" + setting + "/" + method + ".yaml").string());
+  config.apply_overrides({"epochs=1", "epoch_length=" + std::to_string(steps), "eval_episodes=1"});
+  if (!full_round)
+    config.apply_overrides({"data.warmup_train_steps=1000", "data.warmup_val_steps=200", "ode_fit.max_epochs=2",
+                            "wgan.iterations=20", "mbpo.exploration_steps=1000"});
+  if (setting == "hopper") config.apply_override("env.fluid_density=1");  // the stochastic hopper (spec D1)
+  const auto c = ndrl::experiments::resolve_mujoco_planning_config(config.root());
+  ndrl::configure_runtime(threads);
   double loop_s = 0.0, model_s = 0.0;
   for (auto _ : state) {
-    std::filesystem::remove_all(dir);
-    auto config = ndrl::Config::from_file(ndrl::data_path("configs/mujoco/" + setting + "/" + method + ".yaml").string());
-    config.apply_overrides({"epochs=1", "epoch_length=" + std::to_string(steps), "eval_episodes=1",
-                            "threads=" + std::to_string(threads)});
-    if (!full_round)
-      config.apply_overrides({"warmup_train_steps=1000", "warmup_val_steps=200", "ode_fit.max_epochs=2",
-                              "wgan.iterations=20", "mbpo.exploration_steps=1000"});
-    if (setting == "hopper") config.apply_override("env.fluid_density=1");  // the stochastic hopper (spec D1)
-    ndrl::experiments::run_experiment(config, dir.string());
-    const auto metrics = ndrl::MetricsLog::read(dir / "metrics.csv");
-    // seconds_per_1000_steps covers the epoch without its model round (and with one evaluation
-    // episode of the actor's mean, a small share).
-    loop_s = metrics.last("time", "seconds_per_1000_steps") * steps / 1000.0;
-    model_s = metrics.last("time", "model_seconds");
+    loop::RunState s(c);
+    if (c.mbpo_method()) loop::explore(s); else loop::warm_up(s);
+    auto streams = loop::epoch_streams(s, 0);
+    const auto round_start = loop::Clock::now();
+    if (c.planning_model()) loop::model_round(s, 0, streams.gen);
+    model_s = loop::seconds_since(round_start);
+    const auto epoch_start = loop::Clock::now();
+    if (c.mbpo_method())
+      model_s = loop::run_mbpo_epoch(s, 0, streams);  // its ensemble refits, inside the epoch
+    else
+      loop::run_episodes(s, c.planning_model() ? loop::planner_actions(s) : loop::policy_actions(s), 0, streams);
+    loop_s = loop::seconds_since(epoch_start) - (c.mbpo_method() ? model_s : 0.0);
     state.SetIterationTime(loop_s);
   }
-  std::filesystem::remove_all(dir);
   state.counters["env_steps_per_s"] = steps / loop_s;
   state.counters["s_per_1000_steps"] = 1000.0 * loop_s / steps;
   state.counters["model_round_s"] = model_s;

@@ -38,7 +38,7 @@ target_compile_options(ndrl_sweep PRIVATE ${NDRL_WARNINGS})
 
 # Every torch-facing folder: new files join by being there (CONFIGURE_DEPENDS re-globs).
 file(GLOB NDRL_TORCH_SOURCES CONFIGURE_DEPENDS
-  ndrl/nn/*.cpp ndrl/dynamics/*.cpp ndrl/train/*.cpp ndrl/agents/*.cpp ndrl/experiments/*.cpp)
+  ndrl/nn/*.cpp ndrl/dynamics/*.cpp ndrl/train/*.cpp ndrl/agents/*.cpp ndrl/loop/*.cpp ndrl/experiments/*.cpp)
 add_library(ndrl_torch STATIC
   ndrl/core/torch_runtime.cpp
   ndrl/envs/task_fns.cpp

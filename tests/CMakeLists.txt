@@ -18,7 +18,7 @@ add_dependencies(ndrl_unit_tests ndrl_data)
 gtest_discover_tests(ndrl_unit_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB NDRL_TORCH_TEST_SOURCES CONFIGURE_DEPENDS
-  nn/*_test.cpp dynamics/*_test.cpp train/*_test.cpp agents/*_test.cpp experiments/*_test.cpp sweep/*_test.cpp)
+  nn/*_test.cpp dynamics/*_test.cpp train/*_test.cpp agents/*_test.cpp loop/*_test.cpp experiments/*_test.cpp sweep/*_test.cpp)
 add_executable(ndrl_torch_tests
   torch_test_main.cpp
   core/gemm_test.cpp

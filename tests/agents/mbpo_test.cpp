@@ -2,6 +2,7 @@
 #include <torch/torch.h>
 
 #include "ndrl/agents/mbpo.hpp"
+#include "ndrl/dynamics/gaussian_ensemble.hpp"
 #include "ndrl/envs/registry.hpp"
 #include "ndrl/nn/init.hpp"
 
@@ -80,7 +81,7 @@ TEST(Mbpo, RolloutPushesEveryRowAndStopsTerminatedOnes) {
     }
     ReplayBuffer model_pool(10000, spec.obs_dim, spec.act_dim);
     const envs::TaskFns task(spec, envs::TaskOptions{});
-    const auto report = rollout_ensemble(model, agent, env_pool, model_pool, task, 3, 500, gen, rng);
+    const auto report = rollout_model(model, agent, env_pool, model_pool, task, 3, 500, gen, rng);
     EXPECT_EQ(report.transitions, model_pool.size());
     if (env_name == "swimmer-stiff") {
       EXPECT_EQ(report.transitions, 1500);

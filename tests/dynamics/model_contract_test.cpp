@@ -1,5 +1,5 @@
 // The TransitionModel contract (dynamics/transition_model.hpp), checked the same way for all five
-// models: step shapes, the capabilities the callers ask (latent, stochastic) against what the
+// models: step shapes, the capabilities the callers ask (latent, stochastic, predicts reward) against what the
 // model does, determinism under a fixed generator, a checkpoint round trip, and filter against
 // step.
 #include <gtest/gtest.h>
@@ -58,15 +58,15 @@ std::shared_ptr<TransitionModel> sde_over(std::shared_ptr<Drift> drift, Config c
 struct Kind {
   std::string name;
   std::function<std::shared_ptr<TransitionModel>(std::uint64_t)> make;
-  bool latent, stochastic;
+  bool latent, stochastic, predicts_reward;
 };
 
 std::vector<Kind> kinds() {
   return {
-      {"ode", [](std::uint64_t s) { return std::static_pointer_cast<TransitionModel>(make_ode(s)); }, false, false},
-      {"sde", [](std::uint64_t s) { return sde_over<NeuralSde>(make_ode(s), NeuralSdeConfig{}, s); }, false, true},
-      {"lode", [](std::uint64_t s) { return std::static_pointer_cast<TransitionModel>(make_lode(s)); }, true, false},
-      {"lsde", [](std::uint64_t s) { return sde_over<LatentSde>(make_lode(s), LatentSdeConfig{}, s); }, true, true},
+      {"ode", [](std::uint64_t s) { return std::static_pointer_cast<TransitionModel>(make_ode(s)); }, false, false, false},
+      {"sde", [](std::uint64_t s) { return sde_over<NeuralSde>(make_ode(s), NeuralSdeConfig{}, s); }, false, true, false},
+      {"lode", [](std::uint64_t s) { return std::static_pointer_cast<TransitionModel>(make_lode(s)); }, true, false, false},
+      {"lsde", [](std::uint64_t s) { return sde_over<LatentSde>(make_lode(s), LatentSdeConfig{}, s); }, true, true, false},
       {"ens",
        [](std::uint64_t s) {
          EnsembleConfig c;
@@ -77,7 +77,7 @@ std::vector<Kind> kinds() {
          auto gen = nn::make_generator(s);
          return std::static_pointer_cast<TransitionModel>(std::make_shared<GaussianEnsemble>(kDims, c, gen));
        },
-       false, true},
+       false, true, true},
   };
 }
 
@@ -104,6 +104,9 @@ TEST_P(ModelContract, StepShapesAndCapabilities) {
   const ModelState s1 = model->step(s0, act_, g);
   EXPECT_EQ(s1.obs.sizes(), (std::vector<std::int64_t>{kBatch, kObs}));
   EXPECT_TRUE(torch::isfinite(s1.obs).all().item<bool>());
+  EXPECT_EQ(model->predicts_reward(), k.predicts_reward);
+  EXPECT_EQ(s1.reward.defined(), k.predicts_reward);
+  if (k.predicts_reward) EXPECT_EQ(s1.reward.sizes(), (std::vector<std::int64_t>{kBatch, 1}));
   if (k.latent) EXPECT_EQ(s1.latent.size(0), kBatch);
   // Stochastic: two generators give two next states; otherwise the generator changes nothing.
   auto g1 = nn::make_generator(3), g2 = nn::make_generator(4);

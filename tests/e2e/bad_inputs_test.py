@@ -86,7 +86,7 @@ def make_fixtures(tmp):
         write(f"{tmp}/{name}/checkpoints/manifest.yaml", manifest)
 
 
-MUJOCO_TINY = ("epochs=1 epoch_length=20 max_episode_steps=20 warmup_train_steps=40 warmup_val_steps=20 "
+MUJOCO_TINY = ("epochs=1 epoch_length=20 max_episode_steps=20 data.warmup_train_steps=40 data.warmup_val_steps=20 "
                "eval_episodes=1 sac.batch=8")
 
 

@@ -79,7 +79,7 @@ check cartpole-adaptation "adaptation.csv" \
   data_efficiency.enabled=false
 check mujoco-planning "eval.csv predictions.csv" \
   "$ndrl" --threads 1 run "$root/configs/mujoco/hopper/ode.yaml" epochs=1 epoch_length=30 max_episode_steps=20 \
-  warmup_train_steps=60 warmup_val_steps=30 eval_episodes=2 planning.population=8 planning.horizon=2 ode_fit.max_epochs=1 \
+  data.warmup_train_steps=60 data.warmup_val_steps=30 eval_episodes=2 planning.population=8 planning.horizon=2 ode_fit.max_epochs=1 \
   sac.batch=8 "${sac[@]}" env.fluid_density=1
 check fit-model "samples.csv" \
   "$ndrl" --threads 1 fit-model --env stoch-cartpole --model sde --steps 5 --seed 1 data.train_windows=100 \

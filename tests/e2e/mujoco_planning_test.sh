@@ -8,7 +8,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-tiny=(epochs=2 epoch_length=60 max_episode_steps=40 warmup_train_steps=120 warmup_val_steps=60 eval_episodes=3
+tiny=(epochs=2 epoch_length=60 max_episode_steps=40 data.warmup_train_steps=120 data.warmup_val_steps=60 eval_episodes=3
       planning.population=24 planning.horizon=3 ode_fit.max_epochs=2 wgan.iterations=4 wgan.later_iterations=2
       sac.batch=16 env.fluid_density=1 mbpo.exploration_steps=100 mbpo.retrain_every=20 mbpo.rollout_batch=200
       mbpo.min_pool=50 mbpo.updates_per_step=2 ens_fit.max_epochs=2)

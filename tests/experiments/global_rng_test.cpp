@@ -32,7 +32,7 @@ std::string fit_metrics(const std::string& model, std::uint64_t global_seed, con
                                             "\nseed: 4\nmax_updates: 12\n"
                                             "data: {train_windows: 64, val_windows: 32, gan_windows: 64,"
                                             " ensemble_transitions: 400}\n");
-  const FitModelConfig c = resolve_fit_model_config(config.root());
+  const train::FitModelConfig c = resolve_fit_model_config(config.root());
   torch::manual_seed(global_seed);
   run_fit_model(c, dir);
   return read_text(dir / "metrics.csv");

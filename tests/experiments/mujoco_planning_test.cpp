@@ -8,6 +8,7 @@
 #include "ndrl/core/files.hpp"
 #include "ndrl/core/stats.hpp"
 #include "ndrl/experiments/mujoco_planning.hpp"
+#include "ndrl/loop/phases.hpp"
 
 namespace ndrl::experiments {
 
@@ -60,11 +61,11 @@ TEST(EnergyDistance, MatchesTheOneDimensionalFormAndSeparatesShiftedSamples) {
   auto gen = torch::make_generator<at::CPUGeneratorImpl>(3);
   const auto x = torch::randn({300, 1}, gen), y = torch::randn({250, 1}, gen) * 1.5 + 0.4;
   std::vector<double> xv(x.data_ptr<float>(), x.data_ptr<float>() + 300), yv(y.data_ptr<float>(), y.data_ptr<float>() + 250);
-  EXPECT_NEAR(energy_distance(x, y), stats::energy_distance(xv, yv), 1e-6);
-  EXPECT_DOUBLE_EQ(energy_distance(x, x), 0.0);
+  EXPECT_NEAR(loop::energy_distance(x, y), stats::energy_distance(xv, yv), 1e-6);
+  EXPECT_DOUBLE_EQ(loop::energy_distance(x, x), 0.0);
   const auto a = torch::randn({200, 5}, gen), b = torch::randn({200, 5}, gen);
-  EXPECT_LT(energy_distance(a, b), energy_distance(a, b + 1.0));
-  EXPECT_LT(energy_distance(a, b + 1.0), energy_distance(a, b + 3.0));
+  EXPECT_LT(loop::energy_distance(a, b), loop::energy_distance(a, b + 1.0));
+  EXPECT_LT(loop::energy_distance(a, b + 1.0), loop::energy_distance(a, b + 3.0));
 }
 
 }  // namespace ndrl::experiments

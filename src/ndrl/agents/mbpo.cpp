@@ -35,20 +35,23 @@ std::int64_t model_pool_capacity(const MbpoConfig& c, int horizon, int epoch_len
          c.retain_epochs;
 }
 
-RolloutReport rollout_ensemble(dynamics::GaussianEnsemble& model, Sac& agent, const ReplayBuffer& env_pool,
-                               ReplayBuffer& model_pool, const envs::TaskFns& task, int horizon, int rollout_batch,
-                               at::Generator& gen, Rng& rng) {
+RolloutReport rollout_model(dynamics::TransitionModel& model, Sac& agent, const ReplayBuffer& env_pool,
+                            ReplayBuffer& model_pool, const envs::TaskFns& task, int horizon, int rollout_batch,
+                            at::Generator& gen, Rng& rng) {
+  if (!model.predicts_reward() || model.latent())
+    throw BadInput("MBPO's rollouts need a state-space model that predicts reward (the ensemble, ens); " +
+                   model.kind() + " does not");
   torch::NoGradGuard no_grad;
   RolloutReport report;
   auto obs = env_pool.sample_with_replacement(rollout_batch, rng).obs;  // [B, S]
   for (int h = 0; h < horizon && obs.size(0) > 0; ++h) {
     const auto action = agent.sample(obs, gen).action;
-    const auto draw = model.sample_elite_gaussian(obs, action, gen);
-    const auto terminated = task.terminated(draw.next_obs);  // [B] bool
-    model_pool.push_batch(obs, action, draw.reward, draw.next_obs, terminated);
+    const auto draw = model.step({obs, {}}, action, gen);
+    const auto terminated = task.terminated(draw.obs);  // [B] bool
+    model_pool.push_batch(obs, action, draw.reward, draw.obs, terminated);
     report.transitions += obs.size(0);
     ++report.steps;
-    obs = draw.next_obs.index({terminated.logical_not()});
+    obs = draw.obs.index({terminated.logical_not()});
   }
   return report;
 }

@@ -11,7 +11,7 @@
 #include "ndrl/agents/replay_buffer.hpp"
 #include "ndrl/agents/sac.hpp"
 #include "ndrl/core/rng.hpp"
-#include "ndrl/dynamics/gaussian_ensemble.hpp"
+#include "ndrl/dynamics/transition_model.hpp"
 #include "ndrl/envs/task_fns.hpp"
 
 namespace ndrl::agents {
@@ -63,12 +63,13 @@ struct RolloutReport {
 };
 
 // From `rollout_batch` env-pool states drawn with replacement: per step a stochastic actor
-// action, one elite's Gaussian draw of (r, s'), termination by `task` on s'; every row is
-// pushed and only the non-terminated ones go on. Draws: rows from `rng`, actor and ensemble
-// noise from `gen`.
-RolloutReport rollout_ensemble(dynamics::GaussianEnsemble& model, Sac& agent, const ReplayBuffer& env_pool,
-                               ReplayBuffer& model_pool, const envs::TaskFns& task, int horizon, int rollout_batch,
-                               at::Generator& gen, Rng& rng);
+// action, the model's sampled step to (r, s') (the ensemble: one elite's Gaussian draw),
+// termination by `task` on s'; every row is pushed and only the non-terminated ones go on.
+// Draws: rows from `rng`, actor and model noise from `gen`. The model must predict reward and
+// not be latent (BadInput otherwise).
+RolloutReport rollout_model(dynamics::TransitionModel& model, Sac& agent, const ReplayBuffer& env_pool,
+                            ReplayBuffer& model_pool, const envs::TaskFns& task, int horizon, int rollout_batch,
+                            at::Generator& gen, Rng& rng);
 
 // int(batch x real_ratio) real rows without replacement and the rest model rows with
 // replacement (all real ones while the model pool is empty).

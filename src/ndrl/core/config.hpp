@@ -108,6 +108,15 @@ class ConfigReader {
     reader.finish();
   }
 
+  // Reads only the fields `object` names, with the same checks, and leaves the map's other keys
+  // to a later full read: the few keys whose values choose other keys' defaults (the env, the
+  // method), read typed before the rest instead of peeked at.
+  template <class T>
+  static void read_some(const YAML::Node& node, const std::string& prefix, T& object) {
+    ConfigReader reader(node, prefix);
+    object.fields(reader);
+  }
+
  private:
   std::string path(const char* key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
 

@@ -239,8 +239,8 @@ EnsembleSample GaussianEnsemble::mean_of_elites(const at::Tensor& obs, const at:
 }
 
 ModelState GaussianEnsemble::step(const ModelState& state, const at::Tensor& action, c10::optional<at::Generator> gen) {
-  if (gen.has_value()) return {sample_elite_gaussian(state.obs, action, *gen).next_obs, {}};
-  return {mean_of_elites(state.obs, action).next_obs, {}};
+  auto draw = gen.has_value() ? sample_elite_gaussian(state.obs, action, *gen) : mean_of_elites(state.obs, action);
+  return {draw.next_obs, {}, draw.reward};
 }
 
 at::Tensor GaussianEnsemble::weight_decay_loss() const {

@@ -88,6 +88,7 @@ class GaussianEnsemble : public TransitionModel {
   GaussianEnsemble(ModelDims dims, const EnsembleConfig& config, at::Generator& gen);
   std::string kind() const override { return "ens"; }
   bool stochastic() const override { return true; }
+  bool predicts_reward() const override { return true; }
 
   const EnsembleConfig& config() const { return config_; }
   int members() const { return config_.members; }

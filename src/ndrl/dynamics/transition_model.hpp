@@ -11,14 +11,20 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "ndrl/nn/normalizer.hpp"
 
 namespace ndrl::dynamics {
 
 struct ModelState {
+  ModelState() = default;
+  ModelState(at::Tensor obs_, at::Tensor latent_ = {}, at::Tensor reward_ = {})
+      : obs(std::move(obs_)), latent(std::move(latent_)), reward(std::move(reward_)) {}
+
   at::Tensor obs;     // [B, S] model coordinates: the model's current (predicted) observation
   at::Tensor latent;  // [B, L] for latent models (and the SDE state under a projection), else undefined
+  at::Tensor reward;  // [B, 1] the reward of the step that led here, from models that predict one, else undefined
 };
 
 struct ModelDims {
@@ -36,6 +42,8 @@ class TransitionModel : public torch::nn::Module {
   // filter() advances from real observations. Stochastic: step() samples when given a generator.
   virtual bool latent() const { return false; }
   virtual bool stochastic() const { return false; }
+  // Predicts reward: step() fills ModelState::reward (MBPO's rollouts need it).
+  virtual bool predicts_reward() const { return false; }
   const ModelDims& dims() const { return dims_; }
 
   // Start states for observations [B, S]; latent models draw z0 ~ N(0, I) from `gen` (zeros

@@ -105,8 +105,8 @@ void freeze(torch::nn::Module& m) {
 
 // What every cell of one run shares: the source env's models and policy.
 struct Sources {
-  std::unique_ptr<FittedModels> models;    // ode, and the sde on it when needed
-  std::unique_ptr<FittedModels> ensemble;  // when ens is among the policies
+  std::unique_ptr<train::FittedModels> models;    // ode, and the sde on it when needed
+  std::unique_ptr<train::FittedModels> ensemble;  // when ens is among the policies
   std::unique_ptr<agents::Sac> policy;
 };
 
@@ -390,17 +390,31 @@ std::string source_run_model(const std::string& sources_from) {
   return model == "sde" ? "sde" : "ode";
 }
 
+// The keys read before the rest: the setting chooses the defaults, and a model the config names
+// overrides the one the policies imply.
+struct HeadKeys {
+  std::string setting;
+  std::string model;
+
+  template <class V>
+  void fields(V& v) {
+    v("setting", setting);
+    v("model", model);
+  }
+};
+
 }  // namespace
 
-CartpoleAdaptationConfig resolve_cartpole_adaptation_config(const YAML::Node& yaml) {
+CartpoleAdaptationConfig resolve_cartpole_adaptation_config(const YAML::Node& yaml_in) {
+  const YAML::Node yaml = expand_env_maps(yaml_in);
   CartpoleAdaptationConfig c;
-  if (yaml && yaml["setting"] && yaml["setting"].IsScalar()) c.setting = yaml["setting"].Scalar();
+  HeadKeys head{c.setting, ""};
+  ConfigReader::read_some(yaml, "", head);
+  c.setting = head.setting;
   require_one_of("setting", c.setting, {"deterministic", "stochastic"});
   const bool stochastic = c.setting == "stochastic";
-  const std::string env = yaml && yaml["env"] && yaml["env"].IsScalar() ? yaml["env"].Scalar()
-                          : stochastic                                   ? "stoch-cartpole-f10s2"
-                                                                         : "det-cartpole";
-  c.fit = fit_model_defaults(env, yaml ? yaml["env_options"] : YAML::Node());
+  const auto keys = read_env_keys(yaml, stochastic ? "stoch-cartpole-f10s2" : "det-cartpole");
+  c.fit = train::fit_model_defaults(keys.env, keys.env_options);
   c.target_env = stochastic ? "stoch-cartpole-varlen" : "det-cartpole-varlen";
   c.pole_lengths = pole_length_grid(1.0, stochastic ? 3.8 : 3.2);
   c.policies = stochastic ? std::vector<std::string>{"source", "ode", "sde", "ens", "scratch"}
@@ -417,7 +431,7 @@ CartpoleAdaptationConfig resolve_cartpole_adaptation_config(const YAML::Node& ya
   const bool needs_sde = has(c.policies, "sde");
   // Reused sources are loaded as they were saved: a stochastic run's source-models.pt holds the
   // N-ODE and the N-SDE, whichever policies this run evaluates.
-  if (!(yaml && yaml["model"])) c.fit.model = needs_sde ? "sde" : source_run_model(c.sources_from);
+  if (head.model.empty()) c.fit.model = needs_sde ? "sde" : source_run_model(c.sources_from);
   c.source_loop.seed = c.fit.seed;
   c.validate();
   return c;
@@ -445,20 +459,20 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
   Sources sources;
   const bool needs_models = has(c.policies, "ode") || has(c.policies, "sde");
   if (needs_models) {
-    sources.models = std::make_unique<FittedModels>(c.fit, spec);
-    fit_or_load(*sources.models, *env, source_dir / "source-models.pt", source_metrics, source_metrics_file, reuse);
+    sources.models = std::make_unique<train::FittedModels>(c.fit, spec);
+    train::fit_or_load(*sources.models, *env, source_dir / "source-models.pt", source_metrics, source_metrics_file, reuse);
   }
   if (has(c.policies, "ens")) {
-    FitModelConfig ens_config = c.fit;
+    train::FitModelConfig ens_config = c.fit;
     ens_config.model = "ens";
-    sources.ensemble = std::make_unique<FittedModels>(ens_config, spec);
-    fit_or_load(*sources.ensemble, *env, source_dir / "source-ensemble.pt", source_metrics, source_metrics_file, reuse);
+    sources.ensemble = std::make_unique<train::FittedModels>(ens_config, spec);
+    train::fit_or_load(*sources.ensemble, *env, source_dir / "source-ensemble.pt", source_metrics, source_metrics_file, reuse);
   }
   sources.policy = std::make_unique<agents::Sac>(agents::SacDims::from_env(spec), c.sac, Rng::derive_seed(c.fit.seed, "source.sac.init"));
   const auto policy_file = source_dir / "sac-source.pt";
   if (std::filesystem::exists(policy_file)) {
     sources.policy->load(policy_file);
-    if (!reuse) restore_step_metrics(policy_file, source_metrics, source_metrics_file);
+    if (!reuse) train::restore_step_metrics(policy_file, source_metrics, source_metrics_file);
     log->info("reusing the source policy in {}", policy_file.string());
   } else {
     if (reuse) throw BadInput("source policy '" + policy_file.string() + "' does not exist");
@@ -472,7 +486,7 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
     for (const auto& row : m.rows()) source_metrics.add(row.step, "source-sac." + row.phase, row.metric, row.value);
     nn::Checkpoint step;
     sources.policy->add_to(step, "sac");  // as Sac::save, with the metrics
-    save_step(step, policy_file, source_metrics, source_metrics_file);
+    train::save_step(step, policy_file, source_metrics, source_metrics_file);
     log->info("source policy: {} episodes, {} steps, source-env return {:.1f} +- {:.1f}", r.episodes, r.env_steps,
               r.final_eval.mean_return, r.final_eval.std_return);
   }

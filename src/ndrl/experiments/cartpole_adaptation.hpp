@@ -60,7 +60,7 @@ struct CartpoleAdaptationConfig {
   // target stoch-cartpole-varlen, L 1.0-3.8. The code's own mismatch (source models and policy
   // from stoch-cartpole, force 20, sigma 12) is `env: stoch-cartpole`.
   std::string setting = "deterministic";
-  FitModelConfig fit;  // the source env and models, at the top level of the YAML (env, seed, ode, ...)
+  train::FitModelConfig fit;  // the source env and models, at the top level of the YAML (env, seed, ode, ...)
   std::string target_env;
   YAML::Node target_env_options;  // e.g. recompute_pml: true (pole_length is set per cell)
   std::vector<double> pole_lengths;
@@ -75,7 +75,7 @@ struct CartpoleAdaptationConfig {
   // target: statistics recomputed on the target windows (the code); source: the source model's.
   std::string target_stats = "target";
   dynamics::RemapConfig remap;
-  OptimConfig remap_optim{8e-4, 0.0};
+  train::OptimConfig remap_optim{8e-4, 0.0};
   train::FitConfig remap_fit;
   train::WganConfig remap_wgan;
   train::EnsembleFitConfig ens_adapt_fit;

@@ -29,10 +29,11 @@ void CartpolePolicyInModelConfig::validate() const {
   loop.validate("loop");
 }
 
-CartpolePolicyInModelConfig resolve_cartpole_policy_in_model_config(const YAML::Node& yaml) {
+CartpolePolicyInModelConfig resolve_cartpole_policy_in_model_config(const YAML::Node& yaml_in) {
+  const YAML::Node yaml = expand_env_maps(yaml_in);
   CartpolePolicyInModelConfig config;
-  const std::string env = yaml && yaml["env"] && yaml["env"].IsScalar() ? yaml["env"].Scalar() : "stoch-cartpole";
-  config.fit = fit_model_defaults(env, yaml ? yaml["env_options"] : YAML::Node());
+  const auto keys = read_env_keys(yaml, "stoch-cartpole");
+  config.fit = train::fit_model_defaults(keys.env, keys.env_options);
   config.fit.model = "sde";
   ConfigReader::read(yaml, "", config);
   config.loop.seed = config.fit.seed;  // one seed for the whole run
@@ -53,17 +54,17 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
   MetricsLog metrics;  // each finished fit and policy saves it, and a rerun takes it from there
   const std::filesystem::path model_dir = c.models_from.empty() ? dir.checkpoints() : std::filesystem::path(c.models_from) / "checkpoints";
 
-  std::unique_ptr<FittedModels> models, ensemble;
+  std::unique_ptr<train::FittedModels> models, ensemble;
   for (const auto& p : c.policies) {
     if ((p == "ode" || p == "sde") && !models) {
-      models = std::make_unique<FittedModels>(c.fit, spec);
-      fit_or_load(*models, *env, model_dir / "models.pt", metrics, dir.file("metrics.csv"), !c.models_from.empty());
+      models = std::make_unique<train::FittedModels>(c.fit, spec);
+      train::fit_or_load(*models, *env, model_dir / "models.pt", metrics, dir.file("metrics.csv"), !c.models_from.empty());
     }
     if (p == "ens" && !ensemble) {
-      FitModelConfig ens_config = c.fit;
+      train::FitModelConfig ens_config = c.fit;
       ens_config.model = "ens";
-      ensemble = std::make_unique<FittedModels>(ens_config, spec);
-      fit_or_load(*ensemble, *env, model_dir / "ensemble.pt", metrics, dir.file("metrics.csv"), !c.models_from.empty());
+      ensemble = std::make_unique<train::FittedModels>(ens_config, spec);
+      train::fit_or_load(*ensemble, *env, model_dir / "ensemble.pt", metrics, dir.file("metrics.csv"), !c.models_from.empty());
     }
   }
 
@@ -76,7 +77,7 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
     const auto result_file = dir.checkpoints() / ("returns-" + policy + ".csv");
     if (std::filesystem::exists(agent_file) && std::filesystem::exists(result_file)) {
       log->info("policy {}: reusing the finished result in {}", policy, result_file.string());
-      restore_step_metrics(agent_file, metrics, dir.file("metrics.csv"));
+      train::restore_step_metrics(agent_file, metrics, dir.file("metrics.csv"));
     } else {
       const Activity training("SAC policy " + policy);
       const std::uint64_t policy_seed = Rng::derive(seed, "policy." + policy).next_u64();
@@ -108,7 +109,7 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
                       result.final_eval.returns.size(), result.env_steps, result.updates);
       nn::Checkpoint step;
       agent.add_to(step, "sac");  // as Sac::save, with the metrics
-      save_step(step, agent_file, metrics, dir.file("metrics.csv"));
+      train::save_step(step, agent_file, metrics, dir.file("metrics.csv"));
       write_file_atomic(result_file, rows);
       log->info("policy {}: {} training steps, real-env return {:.1f} +- {:.1f} over {} episodes", policy,
                 result.env_steps, result.final_eval.mean_return, result.final_eval.std_return,

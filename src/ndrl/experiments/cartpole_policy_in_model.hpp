@@ -16,7 +16,7 @@ namespace ndrl::experiments {
 
 struct CartpolePolicyInModelConfig {
   std::string experiment = "cartpole-policy-in-model";
-  FitModelConfig fit;  // the models' data and training, at the top level of the YAML
+  train::FitModelConfig fit;  // the models' data and training, at the top level of the YAML
   // Training envs: oracle (the real env), ode, sde, ens (inside the learned models).
   std::vector<std::string> policies{"oracle", "ode", "sde", "ens"};
   // A cartpole-transition run directory whose trained models to reuse ("" = train them here).

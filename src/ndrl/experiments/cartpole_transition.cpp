@@ -30,10 +30,11 @@ void CartpoleTransitionConfig::validate() const {
   require(sample_paths >= 1 && sample_paths <= eval_windows, "sample_paths", sample_paths, "must be in [1, eval_windows]");
 }
 
-CartpoleTransitionConfig resolve_cartpole_transition_config(const YAML::Node& yaml) {
+CartpoleTransitionConfig resolve_cartpole_transition_config(const YAML::Node& yaml_in) {
+  const YAML::Node yaml = expand_env_maps(yaml_in);
   CartpoleTransitionConfig config;
-  const std::string env = yaml && yaml["env"] && yaml["env"].IsScalar() ? yaml["env"].Scalar() : "stoch-cartpole";
-  config.fit = fit_model_defaults(env, yaml ? yaml["env_options"] : YAML::Node());
+  const auto keys = read_env_keys(yaml, "stoch-cartpole");
+  config.fit = train::fit_model_defaults(keys.env, keys.env_options);
   config.fit.model = "sde";
   ConfigReader::read(yaml, "", config);
   config.validate();
@@ -54,14 +55,14 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
   // rerun resumes after it.
   MetricsLog metrics;
 
-  FittedModels models(c.fit, spec);
-  fit_or_load(models, *env, dir.checkpoints() / "models.pt", metrics, dir.file("metrics.csv"));
-  FitModelConfig ens_config = c.fit;
+  train::FittedModels models(c.fit, spec);
+  train::fit_or_load(models, *env, dir.checkpoints() / "models.pt", metrics, dir.file("metrics.csv"));
+  train::FitModelConfig ens_config = c.fit;
   ens_config.model = "ens";
-  std::unique_ptr<FittedModels> ensemble;
+  std::unique_ptr<train::FittedModels> ensemble;
   if (c.ensemble) {
-    ensemble = std::make_unique<FittedModels>(ens_config, spec);
-    fit_or_load(*ensemble, *env, dir.checkpoints() / "ensemble.pt", metrics, dir.file("metrics.csv"));
+    ensemble = std::make_unique<train::FittedModels>(ens_config, spec);
+    train::fit_or_load(*ensemble, *env, dir.checkpoints() / "ensemble.pt", metrics, dir.file("metrics.csv"));
   }
 
   // Fresh real windows from an independent stream; every model starts from their s_0 and

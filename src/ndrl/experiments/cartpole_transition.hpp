@@ -12,7 +12,7 @@ namespace ndrl::experiments {
 
 struct CartpoleTransitionConfig {
   std::string experiment = "cartpole-transition";
-  FitModelConfig fit;  // its keys sit at the top level of the experiment's YAML
+  train::FitModelConfig fit;  // its keys sit at the top level of the experiment's YAML
   int eval_windows = 200;                       // real windows compared (envs-and-cartpole.md §8)
   std::vector<int> time_indices{3, 7, 11, 15, 19};  // 16, 37, 58, 79 and 100% of the window
   int bootstrap_resamples = 1000;

@@ -7,192 +7,42 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <memory>
 #include <string>
 
-#include <torch/optim/adam.h>
-
-#include "ndrl/core/metrics.hpp"
-#include "ndrl/dynamics/critic.hpp"
-#include "ndrl/dynamics/gaussian_ensemble.hpp"
-#include "ndrl/dynamics/latent_ode.hpp"
-#include "ndrl/dynamics/latent_sde.hpp"
-#include "ndrl/dynamics/neural_ode.hpp"
-#include "ndrl/dynamics/neural_sde.hpp"
-#include "ndrl/envs/env.hpp"
-#include "ndrl/nn/checkpoint.hpp"
-#include "ndrl/train/ensemble_fit.hpp"
-#include "ndrl/train/fit.hpp"
-#include "ndrl/train/wgan.hpp"
+#include "ndrl/train/fitted_models.hpp"
 
 namespace ndrl::experiments {
 
-// How much random-policy data each protocol collects.
-struct DataConfig {
-  int window = 20;  // states per window: CartPole 20, MuJoCo 10
-  // CartPole (envs-and-cartpole.md §3.2, §4, §5): one window per episode.
-  int train_windows = 25600;
-  int val_windows = 12800;
-  int gan_windows = 60000;
-  // MuJoCo (mujoco-pipeline.md §1, §2.3): warm-up steps cut into windows.
-  int warmup_train_steps = 1500;
-  int warmup_val_steps = 1000;
-  // The ensemble's transitions from one continuous random-policy sampler (CartPole 512,000 as
-  // envs-and-cartpole.md §6; MuJoCo 5,000, MBPO's exploration budget).
-  int ensemble_transitions = 512000;
+// Every experiment takes an env as a name or as a map {name: NAME, <env option>: value, ...}
+// (so that `env.fluid_density=1` is an override); the map's options join `env_options`. The
+// same holds for `target_env` beside `target_env_options`. Returns `yaml` with the maps
+// expanded; a map without a name is BadInput.
+YAML::Node expand_env_maps(const YAML::Node& yaml);
 
-  template <class V>
-  void fields(V& v) {
-    v("window", window);
-    v("train_windows", train_windows);
-    v("val_windows", val_windows);
-    v("gan_windows", gan_windows);
-    v("warmup_train_steps", warmup_train_steps);
-    v("warmup_val_steps", warmup_val_steps);
-    v("ensemble_transitions", ensemble_transitions);
-  }
-  void validate(const std::string& prefix) const;
-};
-
-struct OptimConfig {
-  double lr = 1e-3;
-  double weight_decay = 1e-3;  // coupled L2 (Adam's weight_decay), not AdamW
-
-  template <class V>
-  void fields(V& v) {
-    v("lr", lr);
-    v("weight_decay", weight_decay);
-  }
-  void validate(const std::string& prefix) const;
-};
-
-struct FitModelConfig {
-  std::string env = "stoch-cartpole";
-  YAML::Node env_options;  // the env's own keys (e.g. fluid_density), checked by the env
-  std::string model = "ode";  // ode | sde | lode | lsde | ens
-  std::string protocol = "cartpole";  // cartpole | mujoco: data and schedule of the paper's two experiments
-  std::uint64_t seed = 0;
-  int max_updates = 0;  // cap on every training phase's updates (0: the paper's budget)
-  DataConfig data;
-  dynamics::NeuralOdeConfig ode;
-  OptimConfig ode_optim;
-  train::FitConfig ode_fit;
-  dynamics::NeuralSdeConfig sde;
-  dynamics::CriticConfig critic;
-  train::WganConfig wgan;
-  dynamics::LatentOdeConfig lode;
-  dynamics::LatentSdeConfig lsde;
-  dynamics::EnsembleConfig ens;
-  train::EnsembleFitConfig ens_fit;
+// The env keys, which choose the protocol's defaults, read typed before the rest of the config
+// (which reads them again): `default_env` when the config names none.
+struct EnvKeys {
+  std::string env;
+  YAML::Node env_options;
 
   template <class V>
   void fields(V& v) {
     v("env", env);
     v("env_options", env_options);
-    v("model", model);
-    v("protocol", protocol);
-    v("seed", seed);
-    v("max_updates", max_updates);
-    v("data", data);
-    v("ode", ode);
-    v("ode_optim", ode_optim);
-    v("ode_fit", ode_fit);
-    v("sde", sde);
-    v("critic", critic);
-    v("wgan", wgan);
-    v("lode", lode);
-    v("lsde", lsde);
-    v("ens", ens);
-    v("ens_fit", ens_fit);
   }
-  void validate() const;
 };
-
-// The paper's defaults for an env: the CartPole sizes and schedules, or the MuJoCo ones.
-FitModelConfig fit_model_defaults(const std::string& env, const YAML::Node& env_options);
+EnvKeys read_env_keys(const YAML::Node& yaml, const std::string& default_env);
 
 // BadInput "field 'env' = hopper-gauss-wind: must be a CartPole env (<experiment>; ...)" for the
 // CartPole experiments, checked before any field whose defaults depend on the env.
-void require_cartpole_env(const FitModelConfig& fit, const std::string& experiment);
+void require_cartpole_env(const train::FitModelConfig& fit, const std::string& experiment);
 
 // The defaults of the paper's protocol for `env` (CartPole sizes and schedules, or MuJoCo's),
-// then `overrides` (a YAML map of FitModelConfig keys) on top.
-FitModelConfig resolve_fit_model_config(const YAML::Node& overrides);
-
-// The models of one fit, their optimizers and critic, held together because one checkpoint
-// covers them all. Built (and initialised from config.seed) for an env spec; fit() collects the
-// protocol's data from `env` and trains.
-class FittedModels {
- public:
-  FittedModels(const FitModelConfig& config, const envs::EnvSpec& spec);
-  ~FittedModels();
-  // With `resume_file` the long fits in it (the N-ODE / L-ODE epochs, the ensemble's epochs)
-  // save their state there every few minutes and a rerun continues from it (train::FitResume);
-  // the caller removes the file once the final checkpoint is written.
-  void fit(envs::Env& env, MetricsLog& metrics, const std::filesystem::path& resume_file = {});
-  // One training round on raw windows under `stats` (mujoco-pipeline.md §3.6): the ODE round
-  // (early stopping with patience max(15 - epoch, 3) when ode_fit.early_stopping), then for
-  // SDE kinds the GAN round (wgan.iterations at epoch 0, wgan.later_iterations later) on
-  // `gan_raw`, or on random batches of the training windows when it is empty. Models and
-  // optimizers persist across rounds (continual training); metrics steps count model epochs
-  // and GAN iterations over all rounds.
-  void train_round(const train::WindowSet& train_raw, const train::WindowSet& val_raw, const train::WindowSet& gan_raw,
-                   const nn::Standardizer& stats, int epoch, MetricsLog& metrics, at::Generator& gen,
-                   train::FitResume* resume = nullptr);
-  nn::Checkpoint& checkpoint() { return checkpoint_; }
-  // The ensemble's trainer (model ens), whose Adam state persists across MBPO's refits.
-  train::EnsembleTrainer& ensemble_trainer() { return *ens_trainer_; }
-  std::int64_t model_epochs() const { return model_epochs_; }
-  std::int64_t gan_iterations() const { return gan_iterations_; }
-  // For a resumed run: the counters its checkpoint recorded.
-  void set_progress(std::int64_t model_epochs, std::int64_t gan_iterations) {
-    model_epochs_ = model_epochs;
-    gan_iterations_ = gan_iterations;
-  }
-
-  // The models the configured kind needs: sde holds ode as its drift, lsde holds lode.
-  std::shared_ptr<dynamics::NeuralOde> ode;
-  std::shared_ptr<dynamics::NeuralSde> sde;
-  std::shared_ptr<dynamics::LatentOde> lode;
-  std::shared_ptr<dynamics::LatentSde> lsde;
-  std::shared_ptr<dynamics::GaussianEnsemble> ens;
-  std::shared_ptr<dynamics::TransitionModel> top;  // the configured model
-
- private:
-  void fit_gan(dynamics::TransitionModel& model, const train::WindowSet& train_w, const train::WindowSet& gan_w,
-               int iterations, MetricsLog& metrics, at::Generator& gen);
-
-  FitModelConfig config_;
-  envs::EnvSpec spec_;
-  std::unique_ptr<torch::optim::Adam> ode_opt_, g_opt_, d_opt_;
-  std::unique_ptr<dynamics::WganCritic> critic_;
-  std::unique_ptr<train::EnsembleTrainer> ens_trainer_;
-  nn::Checkpoint checkpoint_;
-  std::int64_t model_epochs_ = 0, gan_iterations_ = 0;
-};
-
-// Metrics across kills. Each step of a run that logs metrics (a fit, a SAC policy) ends with
-// save_step: it rewrites the metrics file, then saves the checkpoint that marks the step done
-// with the whole log in it. A rerun takes the log from the last checkpoint it reuses
-// (restore_step_metrics), never from the file: a step killed between the two writes left its
-// rows in the file, and logs them again when it runs again.
-void save_step(nn::Checkpoint step, const std::filesystem::path& file, const MetricsLog& metrics,
-               const std::filesystem::path& metrics_file);
-// `metrics` becomes the log saved in checkpoint `file`; a checkpoint of an older build holds
-// none, and then it becomes the metrics file's rows, as those builds resumed.
-void restore_step_metrics(const std::filesystem::path& file, MetricsLog& metrics,
-                          const std::filesystem::path& metrics_file);
-
-// Loads `models` from `checkpoint` when the file exists (and takes the metrics log saved in it);
-// otherwise fits them on `env`, adds their training metrics to `metrics` and saves both
-// (save_step), so a rerun resumes after every finished fit. With another_run, the checkpoint
-// belongs to another run directory (models reused from it): a missing one is BadInput, and the
-// metrics, that run's, are not taken.
-void fit_or_load(FittedModels& models, envs::Env& env, const std::filesystem::path& checkpoint, MetricsLog& metrics,
-                 const std::filesystem::path& metrics_file, bool another_run = false);
+// then `overrides` (a YAML map of train::FitModelConfig keys) on top.
+train::FitModelConfig resolve_fit_model_config(const YAML::Node& overrides);
 
 // Trains into `run_dir` (config.yaml, metrics.csv, log.txt, checkpoints/model.pt).
-void run_fit_model(const FitModelConfig& config, const std::filesystem::path& run_dir);
+void run_fit_model(const train::FitModelConfig& config, const std::filesystem::path& run_dir);
 
 struct SampleOptions {
   int episodes = 10;

@@ -98,9 +98,45 @@ std::string resolved_config_text(const YAML::Node& root) {
   return find_experiment(name).resolve(root).text;
 }
 
+namespace {
+
+struct Renamed {
+  const char* experiment;
+  const char* old_key;  // top level
+  const char* section;  // the new key is section.old_key
+};
+
+const Renamed kRenamed[] = {
+    {"mujoco-planning", "window", "data"},
+    {"mujoco-planning", "warmup_train_steps", "data"},
+    {"mujoco-planning", "warmup_val_steps", "data"},
+};
+
+}  // namespace
+
+void refuse_renamed_keys(const YAML::Node& yaml, const std::string& experiment) {
+  if (!yaml || !yaml.IsMap()) return;
+  for (const auto& r : kRenamed)
+    if (experiment == r.experiment && yaml[r.old_key])
+      throw BadInput(std::string("field '") + r.old_key + "' is now '" + r.section + "." + r.old_key + "' (" +
+                     experiment + ", as in every experiment); rename it");
+}
+
+YAML::Node migrate_renamed_keys(const YAML::Node& yaml_in, const std::string& experiment) {
+  YAML::Node yaml = YAML::Clone(yaml_in);
+  if (!yaml.IsMap()) return yaml;
+  for (const auto& r : kRenamed)
+    if (experiment == r.experiment && yaml[r.old_key]) {
+      if (!yaml[r.section] || !yaml[r.section].IsMap()) yaml[r.section] = YAML::Node(YAML::NodeType::Map);
+      yaml[r.section][r.old_key] = yaml[r.old_key];
+      yaml.remove(r.old_key);
+    }
+  return yaml;
+}
+
 RunDir::Reresolve config_reresolver(const std::string& experiment) {
   return [experiment](const std::string& existing) {
-    YAML::Node root = load_yaml_text(existing, "config.yaml");
+    YAML::Node root = migrate_renamed_keys(load_yaml_text(existing, "config.yaml"), experiment);
     if (!root["experiment"]) root["experiment"] = experiment;
     return resolved_config_text(root);
   };

@@ -32,6 +32,13 @@ std::string resolved_config_text(const YAML::Node& root);
 // this build does (fit-model's config.yaml carries no `experiment:` key; it is implied).
 RunDir::Reresolve config_reresolver(const std::string& experiment);
 
+// Keys an experiment has renamed (mujoco-planning's window and warm-up steps moved under
+// `data.`, as every other experiment has them). A config that uses an old key is BadInput
+// naming the new one; a run directory's stored config.yaml is migrated (config_reresolver), so
+// runs started before the rename still resume.
+void refuse_renamed_keys(const YAML::Node& yaml, const std::string& experiment);
+YAML::Node migrate_renamed_keys(const YAML::Node& yaml, const std::string& experiment);
+
 // prepare_experiment, then run. Returns the run directory.
 std::filesystem::path run_experiment(const Config& config, const std::string& out);
 

@@ -1,0 +1,187 @@
+// The transition models of one fit and how they are trained: the data sizes and optimizer
+// settings of the paper's two protocols (CartPole, MuJoCo), the one factory that builds the
+// configured model with its optimizers and critic (FittedModels), and the per-step checkpoints
+// that let a killed fit resume.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <torch/optim/adam.h>
+
+#include "ndrl/core/metrics.hpp"
+#include "ndrl/dynamics/critic.hpp"
+#include "ndrl/dynamics/gaussian_ensemble.hpp"
+#include "ndrl/dynamics/latent_ode.hpp"
+#include "ndrl/dynamics/latent_sde.hpp"
+#include "ndrl/dynamics/neural_ode.hpp"
+#include "ndrl/dynamics/neural_sde.hpp"
+#include "ndrl/envs/env.hpp"
+#include "ndrl/nn/checkpoint.hpp"
+#include "ndrl/train/ensemble_fit.hpp"
+#include "ndrl/train/fit.hpp"
+#include "ndrl/train/wgan.hpp"
+
+namespace ndrl::train {
+
+// How much random-policy data each protocol collects.
+struct DataConfig {
+  int window = 20;  // states per window: CartPole 20, MuJoCo 10
+  // CartPole (envs-and-cartpole.md §3.2, §4, §5): one window per episode.
+  int train_windows = 25600;
+  int val_windows = 12800;
+  int gan_windows = 60000;
+  // MuJoCo (mujoco-pipeline.md §1, §2.3): warm-up steps cut into windows.
+  int warmup_train_steps = 1500;
+  int warmup_val_steps = 1000;
+  // The ensemble's transitions from one continuous random-policy sampler (CartPole 512,000 as
+  // envs-and-cartpole.md §6; MuJoCo 5,000, MBPO's exploration budget).
+  int ensemble_transitions = 512000;
+
+  template <class V>
+  void fields(V& v) {
+    v("window", window);
+    v("train_windows", train_windows);
+    v("val_windows", val_windows);
+    v("gan_windows", gan_windows);
+    v("warmup_train_steps", warmup_train_steps);
+    v("warmup_val_steps", warmup_val_steps);
+    v("ensemble_transitions", ensemble_transitions);
+  }
+  void validate(const std::string& prefix) const;
+};
+
+struct OptimConfig {
+  double lr = 1e-3;
+  double weight_decay = 1e-3;  // coupled L2 (Adam's weight_decay), not AdamW
+
+  template <class V>
+  void fields(V& v) {
+    v("lr", lr);
+    v("weight_decay", weight_decay);
+  }
+  void validate(const std::string& prefix) const;
+};
+
+struct FitModelConfig {
+  std::string env = "stoch-cartpole";
+  YAML::Node env_options;  // the env's own keys (e.g. fluid_density), checked by the env
+  std::string model = "ode";  // ode | sde | lode | lsde | ens
+  std::string protocol = "cartpole";  // cartpole | mujoco: data and schedule of the paper's two experiments
+  std::uint64_t seed = 0;
+  int max_updates = 0;  // cap on every training phase's updates (0: the paper's budget)
+  DataConfig data;
+  dynamics::NeuralOdeConfig ode;
+  OptimConfig ode_optim;
+  FitConfig ode_fit;
+  dynamics::NeuralSdeConfig sde;
+  dynamics::CriticConfig critic;
+  WganConfig wgan;
+  dynamics::LatentOdeConfig lode;
+  dynamics::LatentSdeConfig lsde;
+  dynamics::EnsembleConfig ens;
+  EnsembleFitConfig ens_fit;
+
+  template <class V>
+  void fields(V& v) {
+    v("env", env);
+    v("env_options", env_options);
+    v("model", model);
+    v("protocol", protocol);
+    v("seed", seed);
+    v("max_updates", max_updates);
+    v("data", data);
+    v("ode", ode);
+    v("ode_optim", ode_optim);
+    v("ode_fit", ode_fit);
+    v("sde", sde);
+    v("critic", critic);
+    v("wgan", wgan);
+    v("lode", lode);
+    v("lsde", lsde);
+    v("ens", ens);
+    v("ens_fit", ens_fit);
+  }
+  void validate() const;
+};
+
+// The paper's defaults for an env: the CartPole sizes and schedules, or the MuJoCo ones.
+FitModelConfig fit_model_defaults(const std::string& env, const YAML::Node& env_options);
+
+// The models of one fit, their optimizers and critic, held together because one checkpoint
+// covers them all. Built (and initialised from config.seed) for an env spec; fit() collects the
+// protocol's data from `env` and trains.
+class FittedModels {
+ public:
+  FittedModels(const FitModelConfig& config, const envs::EnvSpec& spec);
+  ~FittedModels();
+  // With `resume_file` the long fits in it (the N-ODE / L-ODE epochs, the ensemble's epochs)
+  // save their state there every few minutes and a rerun continues from it (FitResume);
+  // the caller removes the file once the final checkpoint is written.
+  void fit(envs::Env& env, MetricsLog& metrics, const std::filesystem::path& resume_file = {});
+  // One training round on raw windows under `stats` (mujoco-pipeline.md §3.6): the ODE round
+  // (early stopping with patience max(15 - epoch, 3) when ode_fit.early_stopping), then for
+  // SDE kinds the GAN round (wgan.iterations at epoch 0, wgan.later_iterations later) on
+  // `gan_raw`, or on random batches of the training windows when it is empty. Models and
+  // optimizers persist across rounds (continual training); metrics steps count model epochs
+  // and GAN iterations over all rounds.
+  void train_round(const WindowSet& train_raw, const WindowSet& val_raw, const WindowSet& gan_raw,
+                   const nn::Standardizer& stats, int epoch, MetricsLog& metrics, at::Generator& gen,
+                   FitResume* resume = nullptr);
+  nn::Checkpoint& checkpoint() { return checkpoint_; }
+  // The ensemble's trainer (model ens), whose Adam state persists across MBPO's refits.
+  EnsembleTrainer& ensemble_trainer() { return *ens_trainer_; }
+  std::int64_t model_epochs() const { return model_epochs_; }
+  std::int64_t gan_iterations() const { return gan_iterations_; }
+  // For a resumed run: the counters its checkpoint recorded.
+  void set_progress(std::int64_t model_epochs, std::int64_t gan_iterations) {
+    model_epochs_ = model_epochs;
+    gan_iterations_ = gan_iterations;
+  }
+
+  // The models the configured kind needs: sde holds ode as its drift, lsde holds lode.
+  std::shared_ptr<dynamics::NeuralOde> ode;
+  std::shared_ptr<dynamics::NeuralSde> sde;
+  std::shared_ptr<dynamics::LatentOde> lode;
+  std::shared_ptr<dynamics::LatentSde> lsde;
+  std::shared_ptr<dynamics::GaussianEnsemble> ens;
+  std::shared_ptr<dynamics::TransitionModel> top;  // the configured model
+
+ private:
+  void fit_gan(dynamics::TransitionModel& model, const WindowSet& train_w, const WindowSet& gan_w,
+               int iterations, MetricsLog& metrics, at::Generator& gen);
+
+  FitModelConfig config_;
+  envs::EnvSpec spec_;
+  std::unique_ptr<torch::optim::Adam> ode_opt_, g_opt_, d_opt_;
+  std::unique_ptr<dynamics::WganCritic> critic_;
+  std::unique_ptr<EnsembleTrainer> ens_trainer_;
+  nn::Checkpoint checkpoint_;
+  std::int64_t model_epochs_ = 0, gan_iterations_ = 0;
+};
+
+// Metrics across kills. Each step of a run that logs metrics (a fit, a SAC policy) ends with
+// save_step: it rewrites the metrics file, then saves the checkpoint that marks the step done
+// with the whole log in it. A rerun takes the log from the last checkpoint it reuses
+// (restore_step_metrics), never from the file: a step killed between the two writes left its
+// rows in the file, and logs them again when it runs again.
+void save_step(nn::Checkpoint step, const std::filesystem::path& file, const MetricsLog& metrics,
+               const std::filesystem::path& metrics_file);
+// `metrics` becomes the log saved in checkpoint `file`; a checkpoint of an older build holds
+// none, and then it becomes the metrics file's rows, as those builds resumed.
+void restore_step_metrics(const std::filesystem::path& file, MetricsLog& metrics,
+                          const std::filesystem::path& metrics_file);
+
+// Loads `models` from `checkpoint` when the file exists (and takes the metrics log saved in it);
+// otherwise fits them on `env`, adds their training metrics to `metrics` and saves both
+// (save_step), so a rerun resumes after every finished fit. With another_run, the checkpoint
+// belongs to another run directory (models reused from it): a missing one is BadInput, and the
+// metrics, that run's, are not taken.
+void fit_or_load(FittedModels& models, envs::Env& env, const std::filesystem::path& checkpoint, MetricsLog& metrics,
+                 const std::filesystem::path& metrics_file, bool another_run = false);
+
+}  // namespace ndrl::train
