@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "ndrl/agents/sac.hpp"
+#include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
 #include "ndrl/dynamics/latent_ode.hpp"
 #include "ndrl/dynamics/latent_sde.hpp"
@@ -203,7 +204,7 @@ TEST(MpcPlanner, TerminalActionIsTheMeanForStateModelsAndASampleForLatentModels)
     SCOPED_TRACE(c.kind + " " + c.terminal_action);
     ShiftModel model(dims_of(spec), c.kind);
     auto config = config_of(1, 1, gamma);
-    config.terminal_action = c.terminal_action;
+    config.terminal_action = parse_enum<TerminalAction>("planning.terminal_action", c.terminal_action);
     MpcPlanner planner(config, spec);
     auto plan_gen = nn::make_generator(11), replay_gen = nn::make_generator(11);
     const auto result = planner.plan(model, {obs, {}}, *agent, stats, plan_gen);
@@ -242,7 +243,7 @@ TEST(MpcPlanner, CorrectedRewardUsesRawUnitsAndTheTrueForwardVelocity) {
     stats.obs_std = torch::linspace(3.0, 0.5, spec.obs_dim);
 
     auto faithful_config = config_of(8, 1, gamma), corrected_config = faithful_config;
-    corrected_config.reward = "corrected";
+    corrected_config.reward = envs::RewardFeature::corrected;
     MpcPlanner faithful(faithful_config, spec), corrected(corrected_config, spec);
     auto gen = nn::make_generator(6);
     const double faithful_value = faithful.plan(model, {obs, {}}, *agent, stats, gen).best_value;
@@ -395,8 +396,6 @@ TEST(MpcPlanner, BadConfigValuesNameTheField) {
       {"planning.population", [](MpcConfig& c) { c.population = 0; }},
       {"planning.horizon", [](MpcConfig& c) { c.horizon = 0; }},
       {"planning.gamma", [](MpcConfig& c) { c.gamma = 1.5; }},
-      {"planning.reward", [](MpcConfig& c) { c.reward = "true"; }},
-      {"planning.terminal_action", [](MpcConfig& c) { c.terminal_action = "median"; }},
       {"planning.precision", [](MpcConfig& c) { c.precision = "fp16"; }},
   };
   for (const auto& c : cases) {
@@ -411,6 +410,17 @@ TEST(MpcPlanner, BadConfigValuesNameTheField) {
     }
   }
   EXPECT_NO_THROW(MpcPlanner(MpcConfig{}, hopper_spec()));
+  // The enum settings are refused when read, naming the field.
+  for (const auto& [yaml, field] : {std::pair<const char*, const char*>{"{reward: 'true'}", "planning.reward"},
+                                    {"{terminal_action: median}", "planning.terminal_action"}}) {
+    MpcConfig config;
+    try {
+      ConfigReader::read(YAML::Load(yaml), "planning", config);
+      ADD_FAILURE() << yaml << ": no error";
+    } catch (const BadInput& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("field '") + field + "'"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

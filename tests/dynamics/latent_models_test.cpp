@@ -297,7 +297,7 @@ TEST(LatentModels, SdeNoiseIsScalarPerSampleAndScaledByDiffusion) {
   EXPECT_NEAR(eps.var().item<double>(), 1.0, 0.15);   // sd of the variance 0.022
 
   LatentSdeConfig diag_cfg;
-  diag_cfg.noise = "diagonal";
+  diag_cfg.noise = dynamics::SdeNoise::diagonal;
   auto diag = make_lsde(lode, diag_cfg, 11);
   const auto d_delta = diag->step(state, act, gen).latent - det1.latent;
   const auto d_c = (d_delta * g).sum(1, true) / (g * g).sum(1, true);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/rng.hpp"
 #include "ndrl/envs/registry.hpp"
@@ -51,8 +52,8 @@ Recorded record(const std::string& name, int episodes, int max_steps, std::uint6
 
 TaskFns task_for(const std::string& name, const std::string& reward_feature, const std::string& pomdp_termination) {
   TaskOptions options;
-  options.reward_feature = reward_feature;
-  options.pomdp_termination = pomdp_termination;
+  options.reward_feature = parse_enum<RewardFeature>("reward_feature", reward_feature);
+  options.pomdp_termination = parse_enum<PomdpTermination>("pomdp_termination", pomdp_termination);
   return TaskFns(make_env(name, 0)->spec(), options);
 }
 
@@ -140,10 +141,26 @@ TEST(TaskFns, NoPosTerminationNeverOrFromObservedAngleOnly) {
   }
 }
 
-TEST(TaskFns, RejectsUnknownModes) {
+// The modes are enums read once: an unknown name is refused at the read, naming the field and
+// what is allowed, and the names round-trip through the config writer.
+TEST(TaskFns, UnknownModesAreRefusedWhenReadAndNamesRoundTrip) {
   TaskOptions options;
-  options.reward_feature = "faithfull";
-  EXPECT_THROW(TaskFns(make_env("hopper-gauss-wind", 0)->spec(), options), BadInput);
+  try {
+    ConfigReader::read(YAML::Load("{reward_feature: faithfull}"), "task", options);
+    ADD_FAILURE() << "no error";
+  } catch (const BadInput& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("field 'task.reward_feature' = faithfull: must be one of faithful, corrected"), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("did you mean 'faithful'"), std::string::npos) << what;
+  }
+  EXPECT_THROW(ConfigReader::read(YAML::Load("{pomdp_termination: [never]}"), "task", options), BadInput);
+  ConfigReader::read(YAML::Load("{reward_feature: corrected, pomdp_termination: observable}"), "task", options);
+  EXPECT_EQ(options.reward_feature, RewardFeature::corrected);
+  EXPECT_EQ(options.pomdp_termination, PomdpTermination::observable);
+  const YAML::Node written = ConfigWriter::to_yaml(options);
+  EXPECT_EQ(written["reward_feature"].as<std::string>(), "corrected");
+  EXPECT_EQ(written["pomdp_termination"].as<std::string>(), "observable");
 }
 
 }  // namespace ndrl::envs

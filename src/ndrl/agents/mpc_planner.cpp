@@ -25,8 +25,6 @@ void MpcConfig::validate(const std::string& prefix) const {
   require_fits_in_memory(join_field(prefix, "population"), std::to_string(population),
                          4096.0 * population * (horizon + 1));
   require(gamma >= 0.0 && gamma <= 1.0, join_field(prefix, "gamma"), gamma, "must be in [0, 1]");
-  require_one_of(join_field(prefix, "reward"), reward, {"faithful", "corrected"});
-  require_one_of(join_field(prefix, "terminal_action"), terminal_action, {"code", "sample", "mean"});
   nn::require_precision_supported(nn::parse_precision(precision, join_field(prefix, "precision")),
                                   join_field(prefix, "precision"));
 }
@@ -58,8 +56,8 @@ MpcPlanner::MpcPlanner(const MpcConfig& config, const envs::EnvSpec& spec)
 }
 
 bool MpcPlanner::samples_terminal_action(const dynamics::TransitionModel& model) const {
-  if (config_.terminal_action == "code") return model.latent();
-  return config_.terminal_action == "sample";
+  if (config_.terminal_action == TerminalAction::code) return model.latent();
+  return config_.terminal_action == TerminalAction::sample;
 }
 
 PlanResult MpcPlanner::plan(dynamics::TransitionModel& model, const dynamics::ModelState& state, Sac& agent,
@@ -124,7 +122,7 @@ PlanResult MpcPlanner::run(dynamics::TransitionModel& model, const dynamics::Mod
 void MpcPlanner::rollout(dynamics::TransitionModel& model, const dynamics::ModelState& state, Sac& agent,
                          const nn::Standardizer& stats, at::Generator& gen, std::int64_t begin, std::int64_t end) {
   const std::int64_t n = end - begin, H = config_.horizon, S = task_.spec().obs_dim;
-  const bool corrected = config_.reward == "corrected";
+  const bool corrected = config_.reward == envs::RewardFeature::corrected;
   at::Tensor rewards = rewards_.narrow(0, begin, n);  // [n, H]
   // Every candidate starts from (o_t, z_t): broadcast views, no copies.
   dynamics::ModelState s{state.obs.expand({n, S}),  // [n, S]

@@ -19,6 +19,12 @@ namespace ndrl::agents {
 
 class Sac;
 
+// The action a_H the terminal value is taken at (MpcConfig::terminal_action).
+enum class TerminalAction { code, sample, mean };
+inline constexpr std::array<std::pair<TerminalAction, const char*>, 3> enum_names(TerminalAction) {
+  return {{{TerminalAction::code, "code"}, {TerminalAction::sample, "sample"}, {TerminalAction::mean, "mean"}}};
+}
+
 struct MpcConfig {
   int population = 1700;  // K (swimmer 1000)
   int horizon = 10;       // H
@@ -27,11 +33,11 @@ struct MpcConfig {
   //   forward term read from feature 0 whatever it is (the code's quirk, spec §5 and §11 item 8);
   // corrected: the predicted observations mapped back to raw units, the forward term from x or,
   //   where x is hidden, the observed x-velocity (envs::TaskOptions reward_feature corrected).
-  std::string reward = "faithful";
+  envs::RewardFeature reward = envs::RewardFeature::faithful;
   // The action a_H the terminal value is taken at (spec §11 item 7):
   //   code   - a sample from pi for latent models (lode, lsde), pi's mean for the others;
   //   sample - always a sample (the paper); mean - always the mean.
-  std::string terminal_action = "code";
+  TerminalAction terminal_action = TerminalAction::code;
   // The candidate rollouts' matrix products (nn/fused.hpp): f32, or bf16 weights and activations
   // with float32 accumulation (CPUs with AVX512_BF16 only). Training stays float32.
   std::string precision = "f32";

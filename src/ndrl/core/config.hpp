@@ -61,6 +61,32 @@ class Config {
   std::string source_;
 };
 
+void require_one_of(const std::string& field, const std::string& value,
+                    const std::vector<std::string>& allowed);
+
+// An enum setting: its namespace defines `enum_names(E)` (found by argument-dependent lookup),
+// returning the (value, name) pairs; the names are what configs and config.yaml hold. Configs
+// read into the enum once; a name outside the list is BadInput as require_one_of words it.
+template <class E>
+std::vector<std::string> enum_name_list() {
+  std::vector<std::string> names;
+  for (const auto& [value, name] : enum_names(E{})) names.emplace_back(name);
+  return names;
+}
+template <class E>
+const char* enum_name(E value) {
+  for (const auto& [v, name] : enum_names(E{}))
+    if (v == value) return name;
+  return "?";
+}
+template <class E>
+E parse_enum(const std::string& field, const std::string& text) {
+  for (const auto& [value, name] : enum_names(E{}))
+    if (text == name) return value;
+  require_one_of(field, text, enum_name_list<E>());
+  return E{};  // not reached: require_one_of threw
+}
+
 namespace detail {
 // fields() is a template over the visitor, so probe it with a visitor that accepts anything.
 struct ProbeVisitor {
@@ -146,6 +172,9 @@ class ConfigReader {
       out = static_cast<T>(value);
     } else if constexpr (std::is_floating_point_v<T>) {
       out = static_cast<T>(convert<double>(node, field, "must be a number"));
+    } else if constexpr (std::is_enum_v<T>) {
+      if (!node.IsScalar()) throw_bad_value(field, "<" + node_kind(node) + ">", "must be a name");
+      out = parse_enum<T>(field, node.Scalar());
     } else if constexpr (std::is_same_v<T, std::string>) {
       if (!node.IsScalar()) throw_bad_value(field, "<" + node_kind(node) + ">", "must be a string");
       out = node.Scalar();
@@ -212,6 +241,8 @@ class ConfigWriter {
       return to_yaml(value);
     } else if constexpr (std::is_same_v<T, YAML::Node>) {
       return value && value.IsMap() ? canonical_node(value) : YAML::Node(YAML::NodeType::Map);
+    } else if constexpr (std::is_enum_v<T>) {
+      return YAML::Node(std::string(enum_name(value)));
     } else if constexpr (std::is_floating_point_v<T>) {
       return YAML::Node(format_number(static_cast<double>(value)));
     } else if constexpr (std::is_arithmetic_v<T> || std::is_same_v<T, std::string>) {
@@ -253,8 +284,6 @@ template <class T>
 void require(bool ok, const std::string& field, const T& value, const char* allowed) {
   if (!ok) throw_bad_value(field, value_text(value), allowed);
 }
-void require_one_of(const std::string& field, const std::string& value,
-                    const std::vector<std::string>& allowed);
 // Refuses a setting whose estimated memory, `bytes`, exceeds 3/4 of this machine's physical
 // memory: "field 'f' = v: needs about 120.0 GiB of memory, this machine has 23.4 GiB".
 void require_fits_in_memory(const std::string& field, const std::string& value, double bytes);

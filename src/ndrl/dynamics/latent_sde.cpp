@@ -15,7 +15,6 @@ void LatentSdeConfig::validate(const std::string& prefix) const {
   require(width >= 1, join_field(prefix, "width"), width, "must be >= 1");
   require(n_hidden >= 1, join_field(prefix, "n_hidden"), n_hidden, "must be >= 1");
   nn::parse_activation(activation, join_field(prefix, "activation"));
-  require_one_of(join_field(prefix, "noise"), noise, {"scalar", "diagonal"});
 }
 
 LatentSde::LatentSde(std::shared_ptr<LatentOde> drift, const LatentSdeConfig& config)
@@ -50,7 +49,7 @@ ModelState LatentSde::step(const ModelState& state, const at::Tensor& action, c1
   auto z_next = drift_->transition(action, z, state.obs);
   if (gen) {
     const auto batch = z.size(0);
-    const auto eps = config_.noise == "scalar" ? at::normal(0.0, 1.0, {batch, 1}, gen, z.options())  // [B, 1]
+    const auto eps = config_.noise == SdeNoise::scalar ? at::normal(0.0, 1.0, {batch, 1}, gen, z.options())  // [B, 1]
                                                : at::normal(0.0, 1.0, z.sizes(), gen, z.options());  // [B, L]
     z_next = z_next + diffusion(action, state.obs, z) * (std::sqrt(dims().dt_s) * eps);
   }

@@ -20,7 +20,7 @@ struct LatentSdeConfig {
   int width = 100;  // g: n_hidden layers of `width`, Tanh, output L (any sign)
   int n_hidden = 2;
   std::string activation = "tanh";
-  std::string noise = "scalar";  // scalar: one Brownian motion per sample shared by all L dims; diagonal
+  SdeNoise noise = SdeNoise::scalar;  // scalar: one Brownian motion per sample shared by all L dims; diagonal
   bool clip = true;              // clamp s' to the normalised training data's range
 
   template <class V>

@@ -13,7 +13,6 @@ void NeuralSdeConfig::validate(const std::string& prefix) const {
   require(width >= 1, join_field(prefix, "width"), width, "must be >= 1");
   require(n_hidden >= 1, join_field(prefix, "n_hidden"), n_hidden, "must be >= 1");
   nn::parse_activation(activation, join_field(prefix, "activation"));
-  require_one_of(join_field(prefix, "noise"), noise, {"scalar", "diagonal"});
   require(projection_width >= 1, join_field(prefix, "projection_width"), projection_width, "must be >= 1");
   require(substeps >= 1 && substeps <= 1000, join_field(prefix, "substeps"), substeps, "must be in [1, 1000]");
 }
@@ -46,7 +45,7 @@ ModelState NeuralSde::step(const ModelState& state, const at::Tensor& action, c1
   for (int i = 0; i < config_.substeps; ++i) {
     at::Tensor eps;
     if (gen) {
-      eps = config_.noise == "scalar" ? at::normal(0.0, 1.0, {batch}, gen, s.options())
+      eps = config_.noise == SdeNoise::scalar ? at::normal(0.0, 1.0, {batch}, gen, s.options())
                                       : at::normal(0.0, 1.0, s.sizes(), gen, s.options());
     }
     s = euler_maruyama_step([&](const at::Tensor& y) { return drift_->drift(action, y); },

@@ -15,7 +15,7 @@ struct NeuralSdeConfig {
   int width = 100;
   int n_hidden = 2;
   std::string activation = "tanh";  // MuJoCo 2 x 100 Tanh; the CartPole preset 2 x 32 LeakyReLU
-  std::string noise = "scalar";     // scalar: one Brownian motion per sample; diagonal: one per dim
+  SdeNoise noise = SdeNoise::scalar;  // scalar: one Brownian motion per sample; diagonal: one per dim
   bool clip = true;                 // clamp to the normalised training data's range (MuJoCo code)
   bool projection = false;          // the paper's Eq. 10 output MLP s_bar = P(s_hat) (absent in the code)
   int projection_width = 100;

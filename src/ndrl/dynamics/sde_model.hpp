@@ -6,12 +6,21 @@
 #include <ATen/core/Generator.h>
 #include <torch/nn/module.h>
 
+#include <array>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "ndrl/dynamics/transition_model.hpp"
 
 namespace ndrl::dynamics {
+
+// The SDE models' Brownian motion: scalar, one per sample shared by every dimension; diagonal,
+// one per dimension.
+enum class SdeNoise { scalar, diagonal };
+inline constexpr std::array<std::pair<SdeNoise, const char*>, 2> enum_names(SdeNoise) {
+  return {{{SdeNoise::scalar, "scalar"}, {SdeNoise::diagonal, "diagonal"}}};
+}
 
 class SdeModel : public TransitionModel {
  public:

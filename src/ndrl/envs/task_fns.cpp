@@ -9,13 +9,7 @@
 
 namespace ndrl::envs {
 
-void TaskOptions::validate(const std::string& prefix) const {
-  require_one_of(join_field(prefix, "reward_feature"), reward_feature, {"faithful", "corrected"});
-  require_one_of(join_field(prefix, "pomdp_termination"), pomdp_termination, {"never", "observable"});
-}
-
 TaskFns::TaskFns(EnvSpec spec, TaskOptions options) : spec_(std::move(spec)), options_(std::move(options)) {
-  options_.validate("task");
   facts_ = mujoco_task_facts(spec_.family);
   if (!facts_ && spec_.family != "cartpole") {
     throw Error(ExitCode::failure, "no task functions for env family '" + spec_.family + "'");
@@ -31,7 +25,7 @@ at::Tensor TaskFns::reward(const at::Tensor& obs, const at::Tensor& act, const a
   if (spec_.family == "cartpole") return torch::ones(next_obs.sizes().slice(0, next_obs.dim() - 1), next_obs.options());
   torch::Tensor forward;  // [...]
   const at::Tensor x0 = feature(obs, 0);
-  if (options_.reward_feature == "faithful") {
+  if (options_.reward_feature == RewardFeature::faithful) {
     forward = (next_obs.select(-1, 0) - obs.select(-1, 0)) / spec_.dt_s;
   } else if (x0.defined()) {
     forward = (feature(next_obs, 0) - x0) / spec_.dt_s;
@@ -53,7 +47,7 @@ at::Tensor TaskFns::terminated(const at::Tensor& next_obs) const {
   }
   auto none = torch::zeros(batch, next_obs.options().dtype(torch::kBool));
   if (!spec_.can_terminate) return none;
-  if (!spec_.masked_dims.empty() && options_.pomdp_termination == "never") return none;
+  if (!spec_.masked_dims.empty() && options_.pomdp_termination == PomdpTermination::never) return none;
 
   auto healthy = torch::isfinite(next_obs).all(-1);
   // v inside the open range, comparing only against its finite ends.
