@@ -60,8 +60,10 @@ void register_windows(nn::Checkpoint& checkpoint, const std::string& prefix, tra
   checkpoint.add(prefix + ".meta", s.meta);
 }
 
-// The state's counters, each a named int64 scalar in the checkpoint.
+// The state's counters, each a named int64 scalar in the checkpoint (format 1: one tensor of
+// kCount, in this order).
 struct Counters {
+  static constexpr std::size_t kCount = 9;
   std::int64_t epochs_done = 0, env_steps = 0, sac_updates = 0, episodes = 0, stats_count = 0, model_epochs = 0,
                gan_iterations = 0, metrics_rows = 0, eval_rows = 0;
 
@@ -121,10 +123,8 @@ void save_checkpoint(RunState& s, const RunDir& dir) {
              static_cast<std::int64_t>(s.metrics.size()),
              static_cast<std::int64_t>(s.eval_rows.size())};
   std::vector<at::Tensor> scalars;
-  scalars.reserve(9);
-  k.each([&](const char*, std::int64_t v) { scalars.push_back(torch::tensor(v, torch::kLong)); });
-  std::size_t i = 0;
-  k.each([&](const char* name, std::int64_t) { state.add(name, scalars[i++]); });
+  scalars.reserve(Counters::kCount);  // the checkpoint holds pointers to them: no reallocation
+  k.each([&](const char* name, std::int64_t v) { state.add(name, scalars.emplace_back(torch::tensor(v, torch::kLong))); });
   state.save(checkpoint_file(dir, "state", e));
 
   YAML::Node manifest(YAML::NodeType::Map);
@@ -170,7 +170,7 @@ bool restore_checkpoint(RunState& s, const RunDir& dir) {
   state.add("stats.mean", stats_mean);
   state.add("stats.m2", stats_m2);
   Counters k;
-  std::vector<at::Tensor> scalars(9);
+  std::vector<at::Tensor> scalars(Counters::kCount);
   std::size_t i = 0;
   if (format == 1)
     state.add("counters", positional);
@@ -181,8 +181,9 @@ bool restore_checkpoint(RunState& s, const RunDir& dir) {
   state.load(checkpoint_file(dir, "state", e));
   if (format == 1) {  // epochs_done, env_steps, sac_updates, episodes, stats count, model epochs, GAN iterations, rows
     const auto p = positional.contiguous();
-    if (p.numel() != 9) throw BadInput("checkpoint '" + checkpoint_file(dir, "state", e).string() + "' has " +
-                                       std::to_string(p.numel()) + " counters, not 9" + start_over);
+    if (p.numel() != static_cast<std::int64_t>(Counters::kCount))
+      throw BadInput("checkpoint '" + checkpoint_file(dir, "state", e).string() + "' has " + std::to_string(p.numel()) +
+                     " counters, not " + std::to_string(Counters::kCount) + start_over);
     i = 0;
     k.each([&](const char*, std::int64_t& v) { v = p.data_ptr<std::int64_t>()[i++]; });
   } else {
