@@ -89,9 +89,9 @@ int cmd_rollout(const RolloutArgs& args) {
     envs::RolloutOptions ro;
     ro.episodes = args.episodes;
     ro.seed = seed;
-    ro.policy = args.policy;
+    ro.policy = parse_enum<envs::RolloutPolicy>("--policy", args.policy);
     if (!args.actions_csv.empty()) {
-      ro.policy = "replay";
+      ro.policy = envs::RolloutPolicy::replay;
       ro.actions = envs::read_action_csv(args.actions_csv, env->spec().act_dim);
     }
     std::unique_ptr<envs::TrajectoryRecorder> recorder;
@@ -192,9 +192,9 @@ int cmd_fit_model(const FitModelArgs& args) {
   config.apply_overrides(args.overrides);
   const auto resolved = experiments::resolve_fit_model_config(config.root());
   const std::string out =
-      args.out.empty() ? "runs/fit-" + resolved.model + "-" + resolved.env + "-" + std::to_string(resolved.seed) : args.out;
+      args.out.empty() ? "runs/fit-" + std::string(enum_name(resolved.model)) + "-" + resolved.env + "-" + std::to_string(resolved.seed) : args.out;
   experiments::run_fit_model(resolved, out);
-  std::printf("trained %s model on %s: %s/metrics.csv, %s/checkpoints/model.pt\n", resolved.model.c_str(),
+  std::printf("trained %s model on %s: %s/metrics.csv, %s/checkpoints/model.pt\n", enum_name(resolved.model),
               resolved.env.c_str(), out.c_str(), out.c_str());
   return 0;
 }

@@ -30,7 +30,7 @@ struct Preset {
   agents::SacConfig config;
 };
 Preset cartpole() { return {4, 1, agents::SacConfig::cartpole()}; }
-Preset hopper() { return {12, 3, agents::SacConfig::mujoco("hopper")}; }
+Preset hopper() { return {12, 3, agents::SacConfig::mujoco(envs::Family::hopper)}; }
 
 double actor_forward_roofline_s(std::int64_t rows, const Preset& p) {
   const std::int64_t h = p.config.hidden;

@@ -24,7 +24,7 @@ class LinearEnv final : public envs::Env {
  public:
   explicit LinearEnv(std::uint64_t seed) : rng_(seed) {
     spec_.name = "linear";
-    spec_.family = "test";
+    spec_.family = envs::Family::other;
     spec_.obs_dim = 2;
     spec_.act_dim = 1;
     spec_.dt_s = kDt;

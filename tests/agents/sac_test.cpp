@@ -136,15 +136,15 @@ TEST(SacConfig, PresetsAndValidation) {
   EXPECT_DOUBLE_EQ(c.alpha, 0.3);
   EXPECT_EQ(c.buffer_capacity, 300000);
   EXPECT_FALSE(c.auto_alpha);
-  const auto h = SacConfig::mujoco("hopper");
+  const auto h = SacConfig::mujoco(envs::Family::hopper);
   EXPECT_EQ(h.hidden, 256);
   EXPECT_EQ(h.batch, 128);
   EXPECT_DOUBLE_EQ(h.lr, 3e-4);
   EXPECT_DOUBLE_EQ(h.alpha, 0.25);
   EXPECT_EQ(h.buffer_capacity, 1000000);
-  EXPECT_DOUBLE_EQ(SacConfig::mujoco("walker2d").alpha, 0.25);
-  EXPECT_DOUBLE_EQ(SacConfig::mujoco("swimmer").alpha, 0.2);
-  EXPECT_THROW(SacConfig::mujoco("ant"), BadInput);
+  EXPECT_DOUBLE_EQ(SacConfig::mujoco(envs::Family::walker2d).alpha, 0.25);
+  EXPECT_DOUBLE_EQ(SacConfig::mujoco(envs::Family::swimmer).alpha, 0.2);
+  EXPECT_THROW(SacConfig::mujoco(envs::Family::cartpole), BadInput);
 
   SacConfig read = SacConfig::cartpole();
   ConfigReader::read(YAML::Load("{hidden: 64, auto_alpha: true, tau: 0.01}"), "sac", read);
@@ -163,15 +163,17 @@ TEST(SacConfig, PresetsAndValidation) {
 TEST(Sac, MujocoPresetParameterCountsMatchTheSpec) {
   // mujoco-pipeline.md §3.7: SAC policy (256) and twin Q (256).
   struct Case {
-    const char* family;
+    envs::Family family;
     int S, A;
     std::int64_t policy, twin_q;
   };
-  for (const Case& c : {Case{"swimmer", 10, 2, 69636, 138754}, Case{"hopper", 12, 3, 70662, 140290},
-                        Case{"hopper", 10, 3, 70150, 139266}, Case{"walker2d", 18, 6, 73740, 144898}}) {
+  for (const Case& c : {Case{envs::Family::swimmer, 10, 2, 69636, 138754},
+                        Case{envs::Family::hopper, 12, 3, 70662, 140290},
+                        Case{envs::Family::hopper, 10, 3, 70150, 139266},
+                        Case{envs::Family::walker2d, 18, 6, 73740, 144898}}) {
     Sac sac({c.S, c.A}, SacConfig::mujoco(c.family), 0);
-    EXPECT_EQ(nn::count_parameters(*sac.actor()), c.policy) << c.family << " S=" << c.S;
-    EXPECT_EQ(nn::count_parameters(*sac.critic()), c.twin_q) << c.family << " S=" << c.S;
+    EXPECT_EQ(nn::count_parameters(*sac.actor()), c.policy) << envs::family_name(c.family) << " S=" << c.S;
+    EXPECT_EQ(nn::count_parameters(*sac.critic()), c.twin_q) << envs::family_name(c.family) << " S=" << c.S;
     EXPECT_EQ(nn::count_parameters(*sac.target_critic()), 0) << "the target is not trained";
     EXPECT_EQ(sac.target_critic()->parameters().size(), sac.critic()->parameters().size());
   }
@@ -239,7 +241,7 @@ SampleByHand sample_by_hand(const ActorOut& o, const at::Tensor& eps, double sca
 // K = 1700, at one row, and on an expanded (stride-0) observation.
 TEST(Sac, CriticInInferenceEqualsTheNetworksWrittenOut) {
   const int S = 12, A = 3;
-  Sac sac(SacDims{S, A, 1.0, 0.0}, SacConfig::mujoco("hopper"), 7);
+  Sac sac(SacDims{S, A, 1.0, 0.0}, SacConfig::mujoco(envs::Family::hopper), 7);
   auto gen = nn::make_generator(8);
   c10::InferenceMode inference;
   for (const std::int64_t batch : {std::int64_t{1700}, std::int64_t{1}}) {

@@ -103,7 +103,7 @@ TEST(MujocoSpec, DimsMasksAndKindsOfAllNineVariants) {
     auto env = make(x.name, "", 3);
     const EnvSpec& s = env->spec();
     EXPECT_EQ(s.name, x.name);
-    EXPECT_EQ(s.family, x.family);
+    EXPECT_EQ(family_name(s.family), x.family);
     EXPECT_EQ(s.obs_dim, x.obs);
     EXPECT_EQ(s.full_obs_dim, x.full);
     EXPECT_EQ(s.act_dim, x.act);

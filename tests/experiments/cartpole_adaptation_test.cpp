@@ -22,8 +22,8 @@ TEST(CartpoleAdaptationConfig, SettingsGiveTheSpecSweepsAndSources) {
   EXPECT_DOUBLE_EQ(det.pole_lengths.front(), 1.0);
   EXPECT_DOUBLE_EQ(det.pole_lengths[5], 2.0);
   EXPECT_DOUBLE_EQ(det.pole_lengths.back(), 3.2);
-  EXPECT_EQ(det.policies, (std::vector<std::string>{"source", "ode", "ens", "scratch"}));
-  EXPECT_EQ(det.fit.model, "ode");
+  EXPECT_EQ(det.policies, (std::vector<AdaptPolicy>{AdaptPolicy::source, AdaptPolicy::ode, AdaptPolicy::ens, AdaptPolicy::scratch}));
+  EXPECT_EQ(det.fit.model, train::ModelKind::ode);
   EXPECT_EQ(det.remap_wgan.iterations, 8000);
   EXPECT_DOUBLE_EQ(det.remap_wgan.critic_lr, 8e-5);
   EXPECT_EQ(det.remap_fit.max_epochs, 500);
@@ -35,7 +35,7 @@ TEST(CartpoleAdaptationConfig, SettingsGiveTheSpecSweepsAndSources) {
   EXPECT_EQ(stoch.target_env, "stoch-cartpole-varlen");
   ASSERT_EQ(stoch.pole_lengths.size(), 15u);
   EXPECT_DOUBLE_EQ(stoch.pole_lengths.back(), 3.8);
-  EXPECT_EQ(stoch.fit.model, "sde");
+  EXPECT_EQ(stoch.fit.model, train::ModelKind::sde);
   // The code's mismatched source (D3) is one key away.
   EXPECT_EQ(resolve_cartpole_adaptation_config(YAML::Load("{setting: stochastic, env: stoch-cartpole}")).fit.env,
             "stoch-cartpole");
@@ -45,18 +45,18 @@ TEST(CartpoleAdaptationConfig, SettingsGiveTheSpecSweepsAndSources) {
 // for the N-ODE and ensemble policies only must load them in that layout, not as a lone N-ODE.
 TEST(CartpoleAdaptationConfig, ReusedSourcesKeepTheModelKindTheyWereSavedAs) {
   EXPECT_EQ(resolve_cartpole_adaptation_config(YAML::Load("{setting: stochastic, policies: [ode, ens]}")).fit.model,
-            "ode");
+            train::ModelKind::ode);
   const auto dir = std::filesystem::temp_directory_path() / ("ndrl-adaptation-sources-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   {
     std::ofstream(dir / "config.yaml") << "experiment: cartpole-adaptation\nsetting: stochastic\nmodel: sde\n";
   }
   const std::string reuse = "{setting: stochastic, policies: [ode, ens], sources_from: '" + dir.string() + "'}";
-  EXPECT_EQ(resolve_cartpole_adaptation_config(YAML::Load(reuse)).fit.model, "sde");
+  EXPECT_EQ(resolve_cartpole_adaptation_config(YAML::Load(reuse)).fit.model, train::ModelKind::sde);
   {
     std::ofstream(dir / "config.yaml") << "experiment: cartpole-adaptation\nsetting: deterministic\nmodel: ode\n";
   }
-  EXPECT_EQ(resolve_cartpole_adaptation_config(YAML::Load(reuse)).fit.model, "ode");
+  EXPECT_EQ(resolve_cartpole_adaptation_config(YAML::Load(reuse)).fit.model, train::ModelKind::ode);
   // A reused run whose config.yaml is not YAML is bad input naming the field and the file.
   {
     std::ofstream(dir / "config.yaml") << "model: [sde\n";
@@ -71,7 +71,7 @@ TEST(CartpoleAdaptationConfig, ReusedSourcesKeepTheModelKindTheyWereSavedAs) {
   }
   std::filesystem::remove_all(dir);
   // Given explicitly, sde is allowed without the sde policy.
-  EXPECT_EQ(resolve_cartpole_adaptation_config(YAML::Load("{policies: [source, ode], model: sde}")).fit.model, "sde");
+  EXPECT_EQ(resolve_cartpole_adaptation_config(YAML::Load("{policies: [source, ode], model: sde}")).fit.model, train::ModelKind::sde);
 }
 
 TEST(CartpoleAdaptationConfig, BadValuesNameTheField) {

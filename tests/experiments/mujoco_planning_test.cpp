@@ -22,10 +22,10 @@ TEST(MujocoPlanningConfig, EveryShippedConfigValidates) {
       const Config config = Config::from_file(file.path().string());
       MujocoPlanningConfig c;
       ASSERT_NO_THROW(c = resolve_mujoco_planning_config(config.root())) << file.path();
-      EXPECT_EQ(c.method, file.path().stem().string()) << file.path();
+      EXPECT_EQ(enum_name(c.method), file.path().stem().string()) << file.path();
       const bool swimmer = c.fit.env.rfind("swimmer", 0) == 0;
       EXPECT_EQ(c.planning.population, swimmer ? 1000 : 1700) << file.path();
-      EXPECT_DOUBLE_EQ(c.sac.alpha, swimmer || c.method == "mbpo" ? 0.2 : 0.25) << file.path();
+      EXPECT_DOUBLE_EQ(c.sac.alpha, swimmer || c.method == loop::Method::mbpo ? 0.2 : 0.25) << file.path();
       EXPECT_EQ(c.planning.horizon, 10);
       EXPECT_EQ(c.epochs, 100);
       EXPECT_EQ(c.epoch_length, 5000);

@@ -71,7 +71,7 @@ TEST_P(Drivers, OneTinyEpochLeavesTheCountsItsConfigImplies) {
   EXPECT_LE(s.progress.sac_updates, c.mbpo_method() ? 2 * kEpochLength : kEpochLength);
   EXPECT_EQ(s.eval_rows.size(), static_cast<std::size_t>(kEvalEpisodes));
   EXPECT_TRUE(std::isfinite(s.metrics.last("eval", "mean_return")));
-  const std::int64_t real_steps = kEpochLength + (c.mbpo_method() ? kExplore : c.method == "sac" ? kWarmupTrain + kWarmupVal : 0);
+  const std::int64_t real_steps = kEpochLength + (c.mbpo_method() ? kExplore : c.method == Method::sac ? kWarmupTrain + kWarmupVal : 0);
   EXPECT_EQ(s.replay.size(), real_steps);
   EXPECT_EQ(fs::exists(dir.file("predictions.csv")), c.planning_model());
   EXPECT_EQ(s.model_pool != nullptr, c.mbpo_method());

@@ -22,13 +22,13 @@ namespace ndrl::agents {
 
 SacConfig SacConfig::cartpole() { return SacConfig{}; }
 
-SacConfig SacConfig::mujoco(const std::string& family) {
-  require_one_of("sac.family", family, {"swimmer", "hopper", "walker2d"});
+SacConfig SacConfig::mujoco(envs::Family family) {
+  require(envs::is_mujoco(family), "sac.family", envs::family_name(family), "must be swimmer, hopper or walker2d");
   SacConfig c;
   c.hidden = 256;
   c.lr = 3e-4;
   c.batch = 128;
-  c.alpha = family == "swimmer" ? 0.2 : 0.25;
+  c.alpha = family == envs::Family::swimmer ? 0.2 : 0.25;
   c.buffer_capacity = 1000000;
   return c;
 }

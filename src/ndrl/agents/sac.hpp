@@ -29,6 +29,7 @@
 
 namespace ndrl::envs {
 struct EnvSpec;
+enum class Family;
 }
 namespace ndrl::nn {
 class Checkpoint;
@@ -53,7 +54,7 @@ struct SacConfig {
   // mujoco-pipeline.md §6: hidden 256 (the code; the paper's table says 200, §11 item 1),
   // lr 3e-4, batch 128, buffer 1e6, alpha 0.2 (swimmer) or 0.25 (hopper, walker2d). `family` is
   // the env family ("swimmer", "hopper", "walker2d"); the POMDP variants share it.
-  static SacConfig mujoco(const std::string& family);
+  static SacConfig mujoco(envs::Family family);
 
   template <class V>
   void fields(V& v) {

@@ -53,7 +53,7 @@ CartPole::CartPole(std::string name, CartPoleParams params, std::uint64_t seed)
     : params_(params), reset_rng_(0), noise_rng_(0) {
   params_.validate("env_options");
   spec_.name = std::move(name);
-  spec_.family = "cartpole";
+  spec_.family = Family::cartpole;
   spec_.obs_dim = 4;
   spec_.act_dim = 1;
   spec_.dt_s = C::tau_s;

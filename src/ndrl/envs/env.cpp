@@ -2,6 +2,12 @@
 
 namespace ndrl::envs {
 
+const char* family_name(Family family) {
+  for (const auto& [f, name] : enum_names(Family{}))
+    if (f == family) return name;
+  return "?";
+}
+
 const char* dim_kind_name(DimKind kind) {
   switch (kind) {
     case DimKind::position: return "position";

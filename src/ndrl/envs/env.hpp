@@ -5,6 +5,7 @@
 // with, so one seed reproduces an episode exactly.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -21,9 +22,22 @@ using Action = std::vector<float>;
 enum class DimKind { position, angle, velocity, angular_velocity };
 const char* dim_kind_name(DimKind kind);
 
+// Which task functions (envs/task_fns.hpp) and presets apply to an env; `other` for an env that
+// has none (a test's, a user's).
+enum class Family { other, cartpole, swimmer, hopper, walker2d };
+inline constexpr std::array<std::pair<Family, const char*>, 5> enum_names(Family) {
+  return {{{Family::other, "other"},
+           {Family::cartpole, "cartpole"},
+           {Family::swimmer, "swimmer"},
+           {Family::hopper, "hopper"},
+           {Family::walker2d, "walker2d"}}};
+}
+const char* family_name(Family family);
+inline bool is_mujoco(Family f) { return f == Family::swimmer || f == Family::hopper || f == Family::walker2d; }
+
 struct EnvSpec {
   std::string name;
-  std::string family;  // "cartpole", "swimmer", "hopper", "walker2d": which task functions apply
+  Family family = Family::other;
   int obs_dim = 0;
   int act_dim = 0;
   double dt_s = 0.0;

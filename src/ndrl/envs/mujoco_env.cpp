@@ -16,16 +16,16 @@ namespace ndrl::envs {
 namespace {
 
 // What differs between the three tasks lives in envs/task_facts.hpp; the step logic is shared.
-const char* family_name(MujocoTask task) {
+Family family_of(MujocoTask task) {
   switch (task) {
-    case MujocoTask::swimmer: return "swimmer";
-    case MujocoTask::hopper: return "hopper";
-    case MujocoTask::walker2d: return "walker2d";
+    case MujocoTask::swimmer: return Family::swimmer;
+    case MujocoTask::hopper: return Family::hopper;
+    case MujocoTask::walker2d: return Family::walker2d;
   }
   throw Error(ExitCode::failure, "unknown MuJoCo task");
 }
 
-const TaskFacts& facts(MujocoTask task) { return *mujoco_task_facts(family_name(task)); }
+const TaskFacts& facts(MujocoTask task) { return *mujoco_task_facts(family_of(task)); }
 
 // MuJoCo's warnings (e.g. an unstable simulation it resets) go to our log, instead of to
 // stdout and a MUJOCO_LOG.TXT in whatever directory the program runs in.
@@ -57,7 +57,7 @@ const mjModel& base_model(MujocoTask task) {
       slot.reset();
       throw Error(ExitCode::failure, "MuJoCo model '" + path + "' has nq/nv/nu = " + got + ", expected " +
                                          std::to_string(f.nq) + "/" + std::to_string(f.nv) + "/" +
-                                         std::to_string(f.nu) + " for " + f.family);
+                                         std::to_string(f.nu) + " for " + family_name(f.family));
     }
   }
   return *slot;

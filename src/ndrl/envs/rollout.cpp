@@ -21,10 +21,8 @@ void TrajectoryRecorder::add(int episode, int t, const Obs& obs, const Action& a
 
 std::vector<EpisodeSummary> run_rollouts(Env& env, const RolloutOptions& options, TrajectoryRecorder* recorder) {
   const EnvSpec& spec = env.spec();
-  if (options.policy != "random" && options.policy != "zero" && options.policy != "replay")
-    throw_bad_value("policy", options.policy, "must be random, zero or replay");
   if (options.episodes < 1) throw_bad_value("episodes", std::to_string(options.episodes), "must be >= 1");
-  if (options.policy == "replay" && options.actions.empty())
+  if (options.policy == RolloutPolicy::replay && options.actions.empty())
     throw BadInput("policy 'replay' needs a non-empty action sequence");
   Rng policy_rng = Rng::derive(options.seed, "rollout.policy");
   std::vector<EpisodeSummary> summaries;
@@ -34,10 +32,10 @@ std::vector<EpisodeSummary> run_rollouts(Env& env, const RolloutOptions& options
     EpisodeSummary summary;
     summary.episode = episode;
     for (int t = 0;; ++t) {
-      if (options.policy == "replay") {
+      if (options.policy == RolloutPolicy::replay) {
         if (t >= static_cast<int>(options.actions.size())) break;
         action = options.actions[static_cast<std::size_t>(t)];
-      } else if (options.policy == "random") {
+      } else if (options.policy == RolloutPolicy::random) {
         action = uniform_action(spec, policy_rng);
       }
       StepResult result = env.step(action);

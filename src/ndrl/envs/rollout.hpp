@@ -2,6 +2,7 @@
 // sequence; optionally recorded step by step.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -11,8 +12,13 @@
 
 namespace ndrl::envs {
 
+enum class RolloutPolicy { random, zero, replay };
+inline constexpr std::array<std::pair<RolloutPolicy, const char*>, 3> enum_names(RolloutPolicy) {
+  return {{{RolloutPolicy::random, "random"}, {RolloutPolicy::zero, "zero"}, {RolloutPolicy::replay, "replay"}}};
+}
+
 struct RolloutOptions {
-  std::string policy = "random";  // random | zero | replay
+  RolloutPolicy policy = RolloutPolicy::random;
   int episodes = 10;
   std::uint64_t seed = 0;
   std::vector<Action> actions;  // replay: one action per step, the same in every episode

@@ -21,7 +21,7 @@ struct OpenRange {
 };
 
 struct TaskFacts {
-  const char* family;
+  Family family;
   const char* mjcf_file;
   int nq, nv, nu;  // what the model file must give
   // Position labels and kinds in qpos order; the velocity of each follows in qvel order.
@@ -43,8 +43,8 @@ struct TaskFacts {
   int x_velocity_index() const { return nq; }
 };
 
-// The facts of a MuJoCo env family ("swimmer", "hopper", "walker2d"; the POMDP variants share
-// their family's), or nullptr for any other family.
-const TaskFacts* mujoco_task_facts(const std::string& family);
+// The facts of a MuJoCo env family (swimmer, hopper, walker2d; the POMDP variants share their
+// family's), or nullptr for any other family.
+const TaskFacts* mujoco_task_facts(Family family);
 
 }  // namespace ndrl::envs

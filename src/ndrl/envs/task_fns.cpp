@@ -11,8 +11,8 @@ namespace ndrl::envs {
 
 TaskFns::TaskFns(EnvSpec spec, TaskOptions options) : spec_(std::move(spec)), options_(std::move(options)) {
   facts_ = mujoco_task_facts(spec_.family);
-  if (!facts_ && spec_.family != "cartpole") {
-    throw Error(ExitCode::failure, "no task functions for env family '" + spec_.family + "'");
+  if (!facts_ && spec_.family != Family::cartpole) {
+    throw Error(ExitCode::failure, std::string("no task functions for env family '") + family_name(spec_.family) + "'");
   }
 }
 
@@ -22,7 +22,7 @@ at::Tensor TaskFns::feature(const at::Tensor& obs, int full_index) const {
 }
 
 at::Tensor TaskFns::reward(const at::Tensor& obs, const at::Tensor& act, const at::Tensor& next_obs) const {
-  if (spec_.family == "cartpole") return torch::ones(next_obs.sizes().slice(0, next_obs.dim() - 1), next_obs.options());
+  if (spec_.family == Family::cartpole) return torch::ones(next_obs.sizes().slice(0, next_obs.dim() - 1), next_obs.options());
   torch::Tensor forward;  // [...]
   const at::Tensor x0 = feature(obs, 0);
   if (options_.reward_feature == RewardFeature::faithful) {
@@ -39,7 +39,7 @@ at::Tensor TaskFns::reward(const at::Tensor& obs, const at::Tensor& act, const a
 
 at::Tensor TaskFns::terminated(const at::Tensor& next_obs) const {
   const auto batch = next_obs.sizes().slice(0, next_obs.dim() - 1);
-  if (spec_.family == "cartpole") {
+  if (spec_.family == Family::cartpole) {
     const auto x = next_obs.select(-1, 0);
     const auto theta = next_obs.select(-1, 2);
     const double xt = CartPoleConstants::x_threshold, tt = CartPoleConstants::theta_threshold_rad;

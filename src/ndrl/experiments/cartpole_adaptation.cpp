@@ -40,26 +40,27 @@ void DataEfficiencyConfig::validate(const std::string& prefix) const {
   require(large_windows >= 1, join_field(prefix, "large_windows"), large_windows, "must be >= 1");
 }
 
+namespace {
+bool has(const std::vector<AdaptPolicy>& v, AdaptPolicy x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+}  // namespace
+
 void CartpoleAdaptationConfig::validate() const {
-  require_one_of("setting", setting, {"deterministic", "stochastic"});
   fit.validate();
-  const bool needs_sde = std::find(policies.begin(), policies.end(), "sde") != policies.end();
+  const bool needs_sde = has(policies, AdaptPolicy::sde);
   if (needs_sde)
-    require(fit.model == "sde", "model", fit.model, "must be sde when policies include sde");
+    require(fit.model == train::ModelKind::sde, "model", enum_name(fit.model), "must be sde when policies include sde");
   else
-    require(fit.model == "ode" || fit.model == "sde", "model", fit.model,
+    require(fit.model == train::ModelKind::ode || fit.model == train::ModelKind::sde, "model", enum_name(fit.model),
             "must be ode, or sde (the N-ODE with an N-SDE, as a stochastic run's sources are saved)");
   const auto target = envs::make_env(target_env, target_env_options, 0);
-  require(target->spec().family == "cartpole", "target_env", target_env, "must be a CartPole env with a pole_length");
+  require(target->spec().family == envs::Family::cartpole, "target_env", target_env, "must be a CartPole env with a pole_length");
   require(!pole_lengths.empty(), "pole_lengths", "[]", "must name at least one pole length");
   for (double L : pole_lengths) require(L > 0 && L <= 10, "pole_lengths", L, "must be in (0, 10]");
   require(!policies.empty(), "policies", "[]", "must name at least one of source, ode, sde, ens, scratch");
-  for (const auto& p : policies) require_one_of("policies", p, {"source", "ode", "sde", "ens", "scratch"});
   sac.validate("sac");
   source_loop.validate("source_loop");
   require(scratch_transitions > sac.batch, "scratch_transitions", scratch_transitions, "must exceed sac.batch");
   target_data.validate("target_data");
-  require_one_of("target_stats", target_stats, {"target", "source"});
   remap.validate("remap", target->spec().obs_dim);
   remap_optim.validate("remap_optim");
   remap_fit.validate("remap_fit");
@@ -86,7 +87,6 @@ std::string length_tag(double L) {
   return s.str();
 }
 
-bool has(const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
 // Raw (obs, action) -> raw next obs through a state-space model's deterministic step.
 TransitionFn deterministic_step(std::shared_ptr<dynamics::NeuralOde> model) {
@@ -138,7 +138,7 @@ class Adaptation {
     TargetData d;
     d.train = train::collect_random_windows(*env, c_.target_data.windows, c_.target_data.window, rng);
     d.val = train::collect_random_windows(*env, c_.target_data.val_windows, c_.target_data.window, rng);
-    d.stats = c_.target_stats == "target" ? train::window_standardizer(d.train) : sources_.models->ode->standardizer();
+    d.stats = c_.target_stats == TargetStats::target ? train::window_standardizer(d.train) : sources_.models->ode->standardizer();
     return d;
   }
 
@@ -286,15 +286,15 @@ class Adaptation {
   }
 
   // One (pole length, policy) cell: its row of adaptation.csv.
-  std::string run_cell(double L, const std::string& policy, MetricsLog& metrics) const {
-    const std::string cell = "L=" + length_tag(L) + "/" + policy;
+  std::string run_cell(double L, AdaptPolicy policy, MetricsLog& metrics) const {
+    const std::string cell = "L=" + length_tag(L) + "/" + enum_name(policy);
     BatchPolicy pi;
     std::unique_ptr<agents::Sac> scratch;
-    if (policy == "source") {
+    if (policy == AdaptPolicy::source) {
       pi = agents::deterministic_policy(*sources_.policy);
-    } else if (policy == "scratch") {
+    } else if (policy == AdaptPolicy::scratch) {
       pi = scratch_policy(L, cell, metrics, scratch);
-    } else if (policy == "ens") {
+    } else if (policy == AdaptPolicy::ens) {
       const auto target = fit_augmented_ensemble(L, cell, metrics);
       const TransitionFn target_step = [target](const at::Tensor& obs, const at::Tensor& action) {
         return target->mean_of_elites(obs, action).next_obs;
@@ -302,12 +302,12 @@ class Adaptation {
       pi = adapt(L, cell, source_ensemble_step(cell), target_step, metrics);
     } else {
       const TargetData d = target_data(L);
-      const auto target = policy == "ode" ? fit_augmented_ode(d, cell, metrics) : fit_augmented_sde_drift(d, cell, metrics);
+      const auto target = policy == AdaptPolicy::ode ? fit_augmented_ode(d, cell, metrics) : fit_augmented_sde_drift(d, cell, metrics);
       pi = adapt(L, cell, source_ode_step(), deterministic_step(target), metrics);
     }
     const auto e = evaluate(pi, L);
     logger()->info("{}: return {:.1f} +- {:.1f} over {} episodes", cell, e.mean_return, e.std_return, e.returns.size());
-    return csv_row(c_.setting, length_tag(L), policy, c_.fit.seed, e.mean_return, e.std_return, e.returns.size(),
+    return csv_row(enum_name(c_.setting), length_tag(L), enum_name(policy), c_.fit.seed, e.mean_return, e.std_return, e.returns.size(),
                    e.mean_length);
   }
 
@@ -374,27 +374,26 @@ class Adaptation {
 
 // The source models' kind (ode or sde) of the run directory named by sources_from, from its
 // config.yaml; ode when there is none (or no run is reused).
-std::string source_run_model(const std::string& sources_from) {
-  if (sources_from.empty()) return "ode";
+train::ModelKind source_run_model(const std::string& sources_from) {
+  if (sources_from.empty()) return train::ModelKind::ode;
   const auto file = std::filesystem::path(sources_from) / "config.yaml";
-  if (!std::filesystem::is_regular_file(file)) return "ode";
+  if (!std::filesystem::is_regular_file(file)) return train::ModelKind::ode;
   YAML::Node config;
   try {
     config = load_yaml_file(file);
   } catch (const BadInput& e) {
     throw BadInput(std::string("sources_from: ") + e.what() + "; name a run directory that cartpole-adaptation wrote");
   }
-  const std::string model = config.IsMap() && config["model"] && config["model"].IsScalar()
-                                ? config["model"].Scalar()
-                                : "ode";
-  return model == "sde" ? "sde" : "ode";
+  const bool sde = config.IsMap() && config["model"] && config["model"].IsScalar() &&
+                   config["model"].Scalar() == enum_name(train::ModelKind::sde);
+  return sde ? train::ModelKind::sde : train::ModelKind::ode;
 }
 
 // The keys read before the rest: the setting chooses the defaults, and a model the config names
 // overrides the one the policies imply.
 struct HeadKeys {
-  std::string setting;
-  std::string model;
+  AdaptSetting setting;
+  std::string model;  // empty: not given
 
   template <class V>
   void fields(V& v) {
@@ -411,14 +410,14 @@ CartpoleAdaptationConfig resolve_cartpole_adaptation_config(const YAML::Node& ya
   HeadKeys head{c.setting, ""};
   ConfigReader::read_some(yaml, "", head);
   c.setting = head.setting;
-  require_one_of("setting", c.setting, {"deterministic", "stochastic"});
-  const bool stochastic = c.setting == "stochastic";
+  const bool stochastic = c.setting == AdaptSetting::stochastic;
   const auto keys = read_env_keys(yaml, stochastic ? "stoch-cartpole-f10s2" : "det-cartpole");
   c.fit = train::fit_model_defaults(keys.env, keys.env_options);
   c.target_env = stochastic ? "stoch-cartpole-varlen" : "det-cartpole-varlen";
   c.pole_lengths = pole_length_grid(1.0, stochastic ? 3.8 : 3.2);
-  c.policies = stochastic ? std::vector<std::string>{"source", "ode", "sde", "ens", "scratch"}
-                          : std::vector<std::string>{"source", "ode", "ens", "scratch"};
+  using P = AdaptPolicy;
+  c.policies = stochastic ? std::vector<P>{P::source, P::ode, P::sde, P::ens, P::scratch}
+                          : std::vector<P>{P::source, P::ode, P::ens, P::scratch};
   // envs-and-cartpole.md §9.2: the remap's MSE fit (lr 8e-4, batch 256, 500 epochs, validation
   // logged every 50) and its WGAN-GP (8,000 iterations, G 8e-4, D 8e-5, batch 256).
   c.remap_fit.batch = 256;
@@ -428,10 +427,10 @@ CartpoleAdaptationConfig resolve_cartpole_adaptation_config(const YAML::Node& ya
   c.remap_wgan = c.fit.wgan;
   c.ens_adapt_fit = c.fit.ens_fit;
   ConfigReader::read(yaml, "", c);
-  const bool needs_sde = has(c.policies, "sde");
+  const bool needs_sde = has(c.policies, AdaptPolicy::sde);
   // Reused sources are loaded as they were saved: a stochastic run's source-models.pt holds the
   // N-ODE and the N-SDE, whichever policies this run evaluates.
-  if (head.model.empty()) c.fit.model = needs_sde ? "sde" : source_run_model(c.sources_from);
+  if (head.model.empty()) c.fit.model = needs_sde ? train::ModelKind::sde : source_run_model(c.sources_from);
   c.source_loop.seed = c.fit.seed;
   c.validate();
   return c;
@@ -443,7 +442,7 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
   const Activity in_run(out.string());  // for the message of an interrupt
   log_to_file(dir.file("log.txt"));
   auto log = logger();
-  log->info("cartpole-adaptation ({}) from {} to {} at {} pole lengths (seed {}) into {}", c.setting, c.fit.env,
+  log->info("cartpole-adaptation ({}) from {} to {} at {} pole lengths (seed {}) into {}", enum_name(c.setting), c.fit.env,
             c.target_env, c.pole_lengths.size(), c.fit.seed, out.string());
   auto env = envs::make_env(c.fit.env, c.fit.env_options, c.fit.seed);
   const auto& spec = env->spec();
@@ -457,14 +456,14 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
   const auto source_metrics_file = dir.checkpoints() / "source-metrics.csv";
   MetricsLog source_metrics;
   Sources sources;
-  const bool needs_models = has(c.policies, "ode") || has(c.policies, "sde");
+  const bool needs_models = has(c.policies, AdaptPolicy::ode) || has(c.policies, AdaptPolicy::sde);
   if (needs_models) {
     sources.models = std::make_unique<train::FittedModels>(c.fit, spec);
     train::fit_or_load(*sources.models, *env, source_dir / "source-models.pt", source_metrics, source_metrics_file, reuse);
   }
-  if (has(c.policies, "ens")) {
+  if (has(c.policies, AdaptPolicy::ens)) {
     train::FitModelConfig ens_config = c.fit;
-    ens_config.model = "ens";
+    ens_config.model = train::ModelKind::ens;
     sources.ensemble = std::make_unique<train::FittedModels>(ens_config, spec);
     train::fit_or_load(*sources.ensemble, *env, source_dir / "source-ensemble.pt", source_metrics, source_metrics_file, reuse);
   }
@@ -493,8 +492,8 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
 
   // The cells: one result file and one metrics file each, the result written last.
   const Adaptation adaptation(c, sources, spec);
-  auto cell_file = [&](double L, const std::string& policy, const char* what) {
-    return cells_dir / ("L" + length_tag(L) + "-" + policy + what);
+  auto cell_file = [&](double L, AdaptPolicy policy, const char* what) {
+    return cells_dir / ("L" + length_tag(L) + "-" + enum_name(policy) + what);
   };
   auto write_metrics = [&] {
     MetricsLog all = source_metrics;
@@ -511,10 +510,10 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
   std::string table = "setting,pole_length,policy,seed,mean_return,std_return,episodes,mean_length\n";
   int done = 0, total = static_cast<int>(c.pole_lengths.size() * c.policies.size());
   for (double L : c.pole_lengths) {
-    for (const auto& policy : c.policies) {
+    for (const AdaptPolicy policy : c.policies) {
       const auto result = cell_file(L, policy, ".csv");
       if (!std::filesystem::exists(result)) {
-        const Activity in_cell("cell L=" + length_tag(L) + "/" + policy);
+        const Activity in_cell("cell L=" + length_tag(L) + "/" + enum_name(policy));
         MetricsLog m;
         const std::string row = adaptation.run_cell(L, policy, m);
         m.write(cell_file(L, policy, ".metrics.csv"));
@@ -523,7 +522,7 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
       }
       table += read_file(result);
       ++done;
-      log->info("cell {}/{} done (L = {}, {})", done, total, length_tag(L), policy);
+      log->info("cell {}/{} done (L = {}, {})", done, total, length_tag(L), enum_name(policy));
     }
   }
   write_file_atomic(dir.file("adaptation.csv"), table);

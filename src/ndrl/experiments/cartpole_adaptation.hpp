@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -53,27 +54,47 @@ struct DataEfficiencyConfig {
   void validate(const std::string& prefix) const;
 };
 
+// Which pair of CartPole envs (and pole lengths) the experiment adapts between.
+enum class AdaptSetting { deterministic, stochastic };
+inline constexpr std::array<std::pair<AdaptSetting, const char*>, 2> enum_names(AdaptSetting) {
+  return {{{AdaptSetting::deterministic, "deterministic"}, {AdaptSetting::stochastic, "stochastic"}}};
+}
+// The policies compared in the target env: source (non-adapted), ode, sde (drift adapted by
+// WGAN-GP), ens (each through the inverse-dynamics adaptation), scratch (SAC on the target budget).
+enum class AdaptPolicy { source, ode, sde, ens, scratch };
+inline constexpr std::array<std::pair<AdaptPolicy, const char*>, 5> enum_names(AdaptPolicy) {
+  return {{{AdaptPolicy::source, "source"},
+           {AdaptPolicy::ode, "ode"},
+           {AdaptPolicy::sde, "sde"},
+           {AdaptPolicy::ens, "ens"},
+           {AdaptPolicy::scratch, "scratch"}}};
+}
+// Whose statistics standardise the target models: target (recomputed on the target windows,
+// the code) or source (the source model's).
+enum class TargetStats { target, source };
+inline constexpr std::array<std::pair<TargetStats, const char*>, 2> enum_names(TargetStats) {
+  return {{{TargetStats::target, "target"}, {TargetStats::source, "source"}}};
+}
+
 struct CartpoleAdaptationConfig {
   std::string experiment = "cartpole-adaptation";
   // deterministic: source det-cartpole, target det-cartpole-varlen, L 1.0-3.2;
   // stochastic: source stoch-cartpole-f10s2 (force 10, sigma 2: the consistent choice of D3),
   // target stoch-cartpole-varlen, L 1.0-3.8. The code's own mismatch (source models and policy
   // from stoch-cartpole, force 20, sigma 12) is `env: stoch-cartpole`.
-  std::string setting = "deterministic";
+  AdaptSetting setting = AdaptSetting::deterministic;
   train::FitModelConfig fit;  // the source env and models, at the top level of the YAML (env, seed, ode, ...)
   std::string target_env;
   YAML::Node target_env_options;  // e.g. recompute_pml: true (pole_length is set per cell)
   std::vector<double> pole_lengths;
-  // source (non-adapted), ode, sde (drift adapted by WGAN-GP), ens, scratch (SAC on the target budget)
-  std::vector<std::string> policies;
+  std::vector<AdaptPolicy> policies;
   // A cartpole-adaptation run directory whose source models and policy to reuse ("" = train here).
   std::string sources_from;
   agents::SacConfig sac = agents::SacConfig::cartpole();  // the source policy and the scratch baseline
   agents::SacCartPoleLoopConfig source_loop;               // 501 episodes in the source env
   int scratch_transitions = 2001;  // target env transitions of the scratch SAC (1,968 updates)
   TargetDataConfig target_data;
-  // target: statistics recomputed on the target windows (the code); source: the source model's.
-  std::string target_stats = "target";
+  TargetStats target_stats = TargetStats::target;
   dynamics::RemapConfig remap;
   train::OptimConfig remap_optim{8e-4, 0.0};
   train::FitConfig remap_fit;

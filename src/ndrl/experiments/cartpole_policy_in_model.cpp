@@ -21,10 +21,9 @@ namespace ndrl::experiments {
 void CartpolePolicyInModelConfig::validate() const {
   require_cartpole_env(fit, "cartpole-policy-in-model, Fig. 3c");
   fit.validate();
-  require(fit.model == "sde", "model", fit.model, "must be sde (the N-ODE is trained first, then the N-SDE on it)");
+  require(fit.model == train::ModelKind::sde, "model", enum_name(fit.model),
+          "must be sde (the N-ODE is trained first, then the N-SDE on it)");
   require(!policies.empty(), "policies", "[]", "must name at least one of oracle, ode, sde, ens");
-  for (const auto& p : policies) require_one_of("policies", p, {"oracle", "ode", "sde", "ens"});
-  require_one_of("ensemble_sampling", ensemble_sampling, {"gaussian", "mean"});
   sac.validate("sac");
   loop.validate("loop");
 }
@@ -34,7 +33,7 @@ CartpolePolicyInModelConfig resolve_cartpole_policy_in_model_config(const YAML::
   CartpolePolicyInModelConfig config;
   const auto keys = read_env_keys(yaml, "stoch-cartpole");
   config.fit = train::fit_model_defaults(keys.env, keys.env_options);
-  config.fit.model = "sde";
+  config.fit.model = train::ModelKind::sde;
   ConfigReader::read(yaml, "", config);
   config.loop.seed = config.fit.seed;  // one seed for the whole run
   config.validate();
@@ -55,14 +54,14 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
   const std::filesystem::path model_dir = c.models_from.empty() ? dir.checkpoints() : std::filesystem::path(c.models_from) / "checkpoints";
 
   std::unique_ptr<train::FittedModels> models, ensemble;
-  for (const auto& p : c.policies) {
-    if ((p == "ode" || p == "sde") && !models) {
+  for (const PolicyEnv p : c.policies) {
+    if ((p == PolicyEnv::ode || p == PolicyEnv::sde) && !models) {
       models = std::make_unique<train::FittedModels>(c.fit, spec);
       train::fit_or_load(*models, *env, model_dir / "models.pt", metrics, dir.file("metrics.csv"), !c.models_from.empty());
     }
-    if (p == "ens" && !ensemble) {
+    if (p == PolicyEnv::ens && !ensemble) {
       train::FitModelConfig ens_config = c.fit;
-      ens_config.model = "ens";
+      ens_config.model = train::ModelKind::ens;
       ensemble = std::make_unique<train::FittedModels>(ens_config, spec);
       train::fit_or_load(*ensemble, *env, model_dir / "ensemble.pt", metrics, dir.file("metrics.csv"), !c.models_from.empty());
     }
@@ -72,7 +71,8 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
   std::string returns_csv = "policy,episode,return,length,seed\n";
   std::string summary_csv = "policy,mean_return,std_return,episodes,env_steps,updates\n";
   for (std::size_t i = 0; i < c.policies.size(); ++i) {
-    const std::string& policy = c.policies[i];
+    const PolicyEnv kind = c.policies[i];
+    const std::string policy = enum_name(kind);
     const auto agent_file = dir.checkpoints() / ("sac-" + policy + ".pt");
     const auto result_file = dir.checkpoints() / ("returns-" + policy + ".csv");
     if (std::filesystem::exists(agent_file) && std::filesystem::exists(result_file)) {
@@ -83,14 +83,15 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
       const std::uint64_t policy_seed = Rng::derive(seed, "policy." + policy).next_u64();
       std::unique_ptr<envs::Env> train_env;
       auto real_for_resets = envs::make_env(c.fit.env, c.fit.env_options, policy_seed);
-      if (policy == "oracle") {
+      if (kind == PolicyEnv::oracle) {
         train_env = std::move(real_for_resets);
       } else {
         std::shared_ptr<dynamics::TransitionModel> model =
-            policy == "ode" ? std::static_pointer_cast<dynamics::TransitionModel>(models->ode)
-            : policy == "sde" ? std::static_pointer_cast<dynamics::TransitionModel>(models->sde)
-                              : std::static_pointer_cast<dynamics::TransitionModel>(ensemble->ens);
-        const bool sample = policy == "sde" || (policy == "ens" && c.ensemble_sampling == "gaussian");
+            kind == PolicyEnv::ode   ? std::static_pointer_cast<dynamics::TransitionModel>(models->ode)
+            : kind == PolicyEnv::sde ? std::static_pointer_cast<dynamics::TransitionModel>(models->sde)
+                                     : std::static_pointer_cast<dynamics::TransitionModel>(ensemble->ens);
+        const bool sample =
+            kind == PolicyEnv::sde || (kind == PolicyEnv::ens && c.ensemble_sampling == EnsembleStep::gaussian);
         train_env = std::make_unique<dynamics::LearnedEnv>(std::move(real_for_resets), model, envs::TaskOptions{},
                                                            sample, policy_seed);
       }

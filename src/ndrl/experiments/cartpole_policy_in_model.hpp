@@ -4,6 +4,7 @@
 // real env; every policy evaluated in the real stochastic env.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -14,16 +15,26 @@
 
 namespace ndrl::experiments {
 
+// Where a policy trains: oracle (the real env), ode, sde, ens (inside that learned model).
+enum class PolicyEnv { oracle, ode, sde, ens };
+inline constexpr std::array<std::pair<PolicyEnv, const char*>, 4> enum_names(PolicyEnv) {
+  return {{{PolicyEnv::oracle, "oracle"}, {PolicyEnv::ode, "ode"}, {PolicyEnv::sde, "sde"}, {PolicyEnv::ens, "ens"}}};
+}
+// How the ensemble env steps: gaussian (a draw from a random elite's Gaussian) or mean (the
+// elites' average).
+enum class EnsembleStep { gaussian, mean };
+inline constexpr std::array<std::pair<EnsembleStep, const char*>, 2> enum_names(EnsembleStep) {
+  return {{{EnsembleStep::gaussian, "gaussian"}, {EnsembleStep::mean, "mean"}}};
+}
+
 struct CartpolePolicyInModelConfig {
   std::string experiment = "cartpole-policy-in-model";
   train::FitModelConfig fit;  // the models' data and training, at the top level of the YAML
-  // Training envs: oracle (the real env), ode, sde, ens (inside the learned models).
-  std::vector<std::string> policies{"oracle", "ode", "sde", "ens"};
+  std::vector<PolicyEnv> policies{PolicyEnv::oracle, PolicyEnv::ode, PolicyEnv::sde, PolicyEnv::ens};
   // A cartpole-transition run directory whose trained models to reuse ("" = train them here).
   std::string models_from;
-  // How the ensemble env steps: gaussian (a draw from a random elite's Gaussian) or mean (the
-  // elites' average). The authors' code trains its "ens" policy in the real env (D12).
-  std::string ensemble_sampling = "gaussian";
+  // The authors' code trains its "ens" policy in the real env (D12).
+  EnsembleStep ensemble_sampling = EnsembleStep::gaussian;
   agents::SacConfig sac = agents::SacConfig::cartpole();
   agents::SacCartPoleLoopConfig loop;
 

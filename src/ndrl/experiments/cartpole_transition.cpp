@@ -20,13 +20,12 @@ namespace ndrl::experiments {
 void CartpoleTransitionConfig::validate() const {
   require_cartpole_env(fit, "cartpole-transition, Fig. 3a-b");
   fit.validate();
-  require(fit.model == "sde", "model", fit.model, "must be sde (the experiment trains the N-ODE, then the N-SDE on it)");
+  require(fit.model == train::ModelKind::sde, "model", enum_name(fit.model), "must be sde (the experiment trains the N-ODE, then the N-SDE on it)");
   require(eval_windows >= 2, "eval_windows", eval_windows, "must be >= 2");
   for (int t : time_indices)
     require(t >= 0 && t < fit.data.window, "time_indices", t, "must index a state of the window (0 .. data.window - 1)");
   require(bootstrap_resamples >= 10, "bootstrap_resamples", bootstrap_resamples, "must be >= 10");
   require(confidence > 0 && confidence < 1, "confidence", confidence, "must be in (0, 1)");
-  require_one_of("ensemble_sampling", ensemble_sampling, {"elite_mean", "gaussian"});
   require(sample_paths >= 1 && sample_paths <= eval_windows, "sample_paths", sample_paths, "must be in [1, eval_windows]");
 }
 
@@ -35,7 +34,7 @@ CartpoleTransitionConfig resolve_cartpole_transition_config(const YAML::Node& ya
   CartpoleTransitionConfig config;
   const auto keys = read_env_keys(yaml, "stoch-cartpole");
   config.fit = train::fit_model_defaults(keys.env, keys.env_options);
-  config.fit.model = "sde";
+  config.fit.model = train::ModelKind::sde;
   ConfigReader::read(yaml, "", config);
   config.validate();
   return config;
@@ -58,7 +57,7 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
   train::FittedModels models(c.fit, spec);
   train::fit_or_load(models, *env, dir.checkpoints() / "models.pt", metrics, dir.file("metrics.csv"));
   train::FitModelConfig ens_config = c.fit;
-  ens_config.model = "ens";
+  ens_config.model = train::ModelKind::ens;
   std::unique_ptr<train::FittedModels> ensemble;
   if (c.ensemble) {
     ensemble = std::make_unique<train::FittedModels>(ens_config, spec);
@@ -86,7 +85,7 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
     for (int t = 0; t + 1 < T; ++t) {
       const auto& s = steps.back();
       const auto a = real.actions.select(1, t);
-      steps.push_back(c.ensemble_sampling == "gaussian" ? ens.sample_elite_gaussian(s, a, noise).next_obs
+      steps.push_back(c.ensemble_sampling == EnsemblePrediction::gaussian ? ens.sample_elite_gaussian(s, a, noise).next_obs
                                                         : ens.random_elite_mean(s, a, noise).next_obs);
     }
     auto ens_std = st.obs_to_model(torch::stack(steps, 1));

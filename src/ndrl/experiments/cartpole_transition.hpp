@@ -3,12 +3,21 @@
 // under the same initial states and action sequences, dimension by dimension.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <vector>
 
 #include "ndrl/experiments/fit_model.hpp"
 
 namespace ndrl::experiments {
+
+// How the ensemble predicts a step: elite_mean (the mean of a uniformly drawn elite, the code's
+// det_trans for CartPole, envs-and-cartpole.md §6) or gaussian (a draw from that elite's
+// Gaussian, as MBPO's rollouts).
+enum class EnsemblePrediction { elite_mean, gaussian };
+inline constexpr std::array<std::pair<EnsemblePrediction, const char*>, 2> enum_names(EnsemblePrediction) {
+  return {{{EnsemblePrediction::elite_mean, "elite_mean"}, {EnsemblePrediction::gaussian, "gaussian"}}};
+}
 
 struct CartpoleTransitionConfig {
   std::string experiment = "cartpole-transition";
@@ -19,9 +28,7 @@ struct CartpoleTransitionConfig {
   double confidence = 0.95;
   int sample_paths = 50;  // paths drawn per figure panel (the paper shows 50)
   bool ensemble = true;   // also train and compare the Gaussian ensemble
-  // elite_mean: per step the mean of a uniformly drawn elite (the code's det_trans for CartPole,
-  // envs-and-cartpole.md §6); gaussian: a draw from that elite's Gaussian (MBPO's rollouts).
-  std::string ensemble_sampling = "elite_mean";
+  EnsemblePrediction ensemble_sampling = EnsemblePrediction::elite_mean;
 
   template <class V>
   void fields(V& v) {

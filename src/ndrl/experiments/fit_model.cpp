@@ -63,7 +63,7 @@ train::FitModelConfig resolve_fit_model_config(const YAML::Node& overrides_in) {
 }
 
 void require_cartpole_env(const train::FitModelConfig& fit, const std::string& experiment) {
-  require(envs::make_env(fit.env, fit.env_options, 0)->spec().family == "cartpole", "env", fit.env,
+  require(envs::make_env(fit.env, fit.env_options, 0)->spec().family == envs::Family::cartpole, "env", fit.env,
           ("must be a CartPole env (" + experiment + "; see `ndrl envs`)").c_str());
 }
 
@@ -72,7 +72,8 @@ void run_fit_model(const train::FitModelConfig& c, const std::filesystem::path& 
   const RunDir dir = RunDir::open(out, resolved_yaml_text(c), config_reresolver("fit-model"));
   const Activity in_run(out.string());  // for the message of an interrupt
   log_to_file(dir.file("log.txt"));
-  logger()->info("fit-model: {} model on {} ({} protocol), seed {}, run directory {}", c.model, c.env, c.protocol,
+  logger()->info("fit-model: {} model on {} ({} protocol), seed {}, run directory {}", enum_name(c.model), c.env,
+                 enum_name(c.protocol),
                  c.seed, out.string());
   auto env = envs::make_env(c.env, c.env_options, c.seed);
   train::FittedModels models(c, env->spec());

@@ -16,7 +16,7 @@ namespace {
 
 // The method, read before the rest: MBPO's SAC temperature default differs.
 struct MethodKey {
-  std::string method;
+  loop::Method method = loop::Method::lsde;
 
   template <class V>
   void fields(V& v) {
@@ -35,13 +35,13 @@ MujocoPlanningConfig resolve_mujoco_planning_config(const YAML::Node& yaml_in) {
   MujocoPlanningConfig c;
   c.fit = train::fit_model_defaults(keys.env, keys.env_options);
   const auto family = envs::make_env(keys.env, keys.env_options, 0)->spec().family;
-  if (family != "cartpole") {
+  if (family != envs::Family::cartpole) {
     c.sac = agents::SacConfig::mujoco(family);
-    c.planning.population = family == "swimmer" ? 1000 : 1700;
+    c.planning.population = family == envs::Family::swimmer ? 1000 : 1700;
   }
-  if (head.method == "mbpo") c.sac.alpha = 0.2;
+  if (head.method == loop::Method::mbpo) c.sac.alpha = 0.2;
   ConfigReader::read(yaml, "", c);
-  c.fit.model = c.method == "sac" ? "ode" : c.method == "mbpo" ? "ens" : c.method;  // sac builds no model
+  c.fit.model = loop::model_of(c.method);
   c.validate();
   return c;
 }
@@ -52,7 +52,7 @@ void run_mujoco_planning(const MujocoPlanningConfig& c, const std::filesystem::p
   const Activity in_run(out.string());  // for the message of an interrupt
   log_to_file(dir.file("log.txt"));
   if (c.threads != "auto") configure_runtime(resolve_threads(c.threads));
-  logger()->info("mujoco-planning: {} on {} (seed {}, {} epochs of {} steps) into {}", c.method, c.fit.env, c.fit.seed,
+  logger()->info("mujoco-planning: {} on {} (seed {}, {} epochs of {} steps) into {}", enum_name(c.method), c.fit.env, c.fit.seed,
                  c.epochs, c.epoch_length, out.string());
   loop::RunState state(c);
   loop::run(state, dir);

@@ -64,7 +64,7 @@ void run_mbpo(RunState& s, const RunDir& dir) {
 }
 
 void run(RunState& s, const RunDir& dir) {
-  if (s.config.method == "sac")
+  if (s.config.method == Method::sac)
     run_sac(s, dir);
   else if (s.config.mbpo_method())
     run_mbpo(s, dir);

@@ -34,7 +34,7 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 void warm_up(RunState& s) {
   Rng rng = Rng::derive(s.seed, "warmup");
   s.env->reset(Rng::derive_seed(s.seed, "warmup.env"));
-  const bool to_replay = s.config.method == "sac";
+  const bool to_replay = s.config.method == Method::sac;
   const train::StepCallback push = [&](const envs::Obs& o, const envs::Action& a, const envs::StepResult& r) {
     if (to_replay) s.replay.push(o, a, r.reward, r.obs, r.terminated);
   };

@@ -14,11 +14,22 @@
 
 namespace ndrl::loop {
 
+train::ModelKind model_of(Method method) {
+  switch (method) {
+    case Method::ode: return train::ModelKind::ode;
+    case Method::sde: return train::ModelKind::sde;
+    case Method::lode: return train::ModelKind::lode;
+    case Method::lsde: return train::ModelKind::lsde;
+    case Method::mbpo: return train::ModelKind::ens;
+    case Method::sac: break;
+  }
+  return train::ModelKind::ode;  // sac builds no model
+}
+
 void MujocoPlanningConfig::validate() const {
-  require_one_of("method", method, {"sac", "ode", "sde", "lode", "lsde", "mbpo"});
   fit.validate();
   const auto env = envs::make_env(fit.env, fit.env_options, 0);
-  require(env->spec().family != "cartpole", "env", fit.env, "must be a MuJoCo env (swimmer, hopper or walker2d settings)");
+  require(env->spec().family != envs::Family::cartpole, "env", fit.env, "must be a MuJoCo env (swimmer, hopper or walker2d settings)");
   if (threads != "auto") resolve_threads(threads);
   require(epochs >= 1, "epochs", epochs, "must be >= 1");
   require(epoch_length >= 1, "epoch_length", epoch_length, "must be >= 1");
@@ -42,7 +53,7 @@ RunState::RunState(const MujocoPlanningConfig& c)
       replay(c.mbpo_method() ? c.mbpo.env_pool_capacity : c.sac.buffer_capacity, spec.obs_dim, spec.act_dim),
       agent(agents::SacDims::from_env(spec), c.sac, Rng::derive_seed(seed, "sac.init")),
       task(spec, envs::TaskOptions{}) {
-  if (c.method != "sac") models = std::make_unique<train::FittedModels>(c.fit, spec);
+  if (c.method != Method::sac) models = std::make_unique<train::FittedModels>(c.fit, spec);
   if (c.planning_model()) planner = std::make_unique<agents::MpcPlanner>(c.planning, spec);
 }
 

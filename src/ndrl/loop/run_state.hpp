@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -38,12 +39,25 @@ struct DataKeys {
   }
 };
 
+// The methods of the MuJoCo experiment: the model-free SAC (the code's `mf`), MPC over a learned
+// N-ODE, N-SDE, L-ODE or L-SDE (Algorithm 1), and MBPO.
+enum class Method { sac, ode, sde, lode, lsde, mbpo };
+inline constexpr std::array<std::pair<Method, const char*>, 6> enum_names(Method) {
+  return {{{Method::sac, "sac"},
+           {Method::ode, "ode"},
+           {Method::sde, "sde"},
+           {Method::lode, "lode"},
+           {Method::lsde, "lsde"},
+           {Method::mbpo, "mbpo"}}};
+}
+// The model a method fits: its own for the planning methods, MBPO's ensemble (sac fits none).
+train::ModelKind model_of(Method method);
+
 // The config of experiment `mujoco-planning`: SAC with MPC over a learned N-ODE, N-SDE, L-ODE or
 // L-SDE (Algorithm 1), the model-free SAC, or MBPO, on a stochastic MuJoCo env.
 struct MujocoPlanningConfig {
   std::string experiment = "mujoco-planning";
-  // sac (model-free, the code's `mf`), ode, sde, lode, lsde (MPC over that model), mbpo.
-  std::string method = "lsde";
+  Method method = Method::lsde;
   train::FitModelConfig fit;  // env, env_options, seed and the model settings (mujoco protocol)
   std::string threads = "auto";  // LibTorch intra-op threads of this run ("auto": the --threads flag)
   int epochs = 100;
@@ -89,8 +103,8 @@ struct MujocoPlanningConfig {
   }
   void validate() const;
   // MPC over a learned model (Algorithm 1): ode, sde, lode, lsde.
-  bool planning_model() const { return method != "sac" && method != "mbpo"; }
-  bool mbpo_method() const { return method == "mbpo"; }
+  bool planning_model() const { return method != Method::sac && method != Method::mbpo; }
+  bool mbpo_method() const { return method == Method::mbpo; }
 };
 
 // The run's counters; the warm-up's steps are not counted.

@@ -34,8 +34,6 @@ void OptimConfig::validate(const std::string& prefix) const {
 }
 
 void FitModelConfig::validate() const {
-  require_one_of("model", model, {"ode", "sde", "lode", "lsde", "ens"});
-  require_one_of("protocol", protocol, {"cartpole", "mujoco"});
   require(max_updates >= 0, "max_updates", max_updates, "must be >= 0 (0: the paper's budget)");
   data.validate("data");
   ode.validate("ode");
@@ -55,7 +53,7 @@ namespace {
 // envs-and-cartpole.md §4-5: the CartPole sizes and schedules.
 FitModelConfig cartpole_defaults() {
   FitModelConfig c;
-  c.protocol = "cartpole";
+  c.protocol = FitProtocol::cartpole;
   c.data.window = 20;
   c.ode.width = 100;
   c.ode.n_hidden = 4;
@@ -84,7 +82,7 @@ FitModelConfig cartpole_defaults() {
 // mujoco-pipeline.md §2-3, first round (outer epoch 0).
 FitModelConfig mujoco_defaults() {
   FitModelConfig c;
-  c.protocol = "mujoco";
+  c.protocol = FitProtocol::mujoco;
   c.data.window = 10;
   c.ode_optim = {1e-3, 1e-3};
   c.ode_fit.batch = 128;
@@ -104,7 +102,7 @@ Data collect_cartpole(envs::Env& env, const FitModelConfig& c, Rng& rng) {
   const int T = c.data.window;
   d.train = collect_random_windows(env, c.data.train_windows, T, rng);
   d.val = collect_random_windows(env, c.data.val_windows, T, rng);
-  if (c.model == "sde" || c.model == "lsde") d.gan = collect_random_windows(env, c.data.gan_windows, T, rng);
+  if (trained_as_gan(c.model)) d.gan = collect_random_windows(env, c.data.gan_windows, T, rng);
   d.standardizer = window_standardizer(d.train);
   return d;
 }
@@ -134,7 +132,7 @@ int capped(int budget, int max_updates) { return max_updates > 0 ? std::min(budg
 
 FitModelConfig fit_model_defaults(const std::string& env_name, const YAML::Node& env_options) {
   const auto env = envs::make_env(env_name, env_options, 0);
-  FitModelConfig config = env->spec().family == "cartpole" ? cartpole_defaults() : mujoco_defaults();
+  FitModelConfig config = env->spec().family == envs::Family::cartpole ? cartpole_defaults() : mujoco_defaults();
   config.env = env_name;
   return config;
 }
@@ -147,23 +145,23 @@ FittedModels::FittedModels(const FitModelConfig& config, const envs::EnvSpec& sp
   const auto ode_options = torch::optim::AdamOptions(c.ode_optim.lr).weight_decay(c.ode_optim.weight_decay);
   const auto betas = std::make_tuple(c.wgan.beta1, c.wgan.beta2);
   std::vector<at::Tensor> generator_params;
-  if (c.model == "ode" || c.model == "sde") {
+  if (c.model == ModelKind::ode || c.model == ModelKind::sde) {
     ode = std::make_shared<dynamics::NeuralOde>(dims, c.ode);
     nn::init_default(*ode, init_gen);
     ode_opt_ = std::make_unique<torch::optim::Adam>(ode->parameters(), ode_options);
     top = ode;
-    if (c.model == "sde") {
+    if (c.model == ModelKind::sde) {
       sde = std::make_shared<dynamics::NeuralSde>(ode, c.sde);
       sde->init_generator(init_gen);  // the drift is initialised above
       generator_params = sde->generator_parameters();
       top = sde;
     }
-  } else if (c.model == "lode" || c.model == "lsde") {
+  } else if (c.model == ModelKind::lode || c.model == ModelKind::lsde) {
     lode = std::make_shared<dynamics::LatentOde>(dims, c.lode);
     nn::init_default(*lode, init_gen);
     ode_opt_ = std::make_unique<torch::optim::Adam>(lode->parameters(), ode_options);
     top = lode;
-    if (c.model == "lsde") {
+    if (c.model == ModelKind::lsde) {
       lsde = std::make_shared<dynamics::LatentSde>(lode, c.lsde);
       lsde->init_generator(init_gen);
       generator_params = lsde->generator_parameters();
@@ -220,7 +218,7 @@ void FittedModels::fit(envs::Env& env, MetricsLog& metrics, const std::filesyste
     return;
   }
 
-  const Data data = c.protocol == "cartpole" ? collect_cartpole(env, c, data_rng) : collect_mujoco(env, c, data_rng);
+  const Data data = c.protocol == FitProtocol::cartpole ? collect_cartpole(env, c, data_rng) : collect_mujoco(env, c, data_rng);
   log->info("data: {} train, {} validation windows of {} states", data.train.size(), data.val.size(), c.data.window);
   train_round(data.train, data.val, data.gan, data.standardizer, 0, metrics, train_gen, resume.get());
 }
@@ -268,7 +266,7 @@ void FittedModels::fit_gan(dynamics::TransitionModel& model, const WindowSet& tr
   // CartPole: an endlessly reshuffled pass over a separate GAN dataset; MuJoCo: a random
   // batch without replacement from the training windows.
   const BatchSource source =
-      c.protocol == "mujoco" ? random_batches(gan_w, gen) : reshuffled_batches(gan_w, gen);
+      c.protocol == FitProtocol::mujoco ? random_batches(gan_w, gen) : reshuffled_batches(gan_w, gen);
   const int iterations = capped(iterations_budget, c.max_updates);
   const auto gan =
       train_wgan(model, *critic_, *g_opt_, *d_opt_, source, iterations, c.wgan, gen, &metrics, "gan", gan_iterations_);

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -67,11 +68,29 @@ struct OptimConfig {
   void validate(const std::string& prefix) const;
 };
 
+// Which transition model a fit builds (the config key `model`).
+enum class ModelKind { ode, sde, lode, lsde, ens };
+inline constexpr std::array<std::pair<ModelKind, const char*>, 5> enum_names(ModelKind) {
+  return {{{ModelKind::ode, "ode"},
+           {ModelKind::sde, "sde"},
+           {ModelKind::lode, "lode"},
+           {ModelKind::lsde, "lsde"},
+           {ModelKind::ens, "ens"}}};
+}
+// The kinds trained as a WGAN (a drift first, then the diffusion against a critic).
+inline bool trained_as_gan(ModelKind k) { return k == ModelKind::sde || k == ModelKind::lsde; }
+
+// Whose data and schedule a fit follows (the config key `protocol`).
+enum class FitProtocol { cartpole, mujoco };
+inline constexpr std::array<std::pair<FitProtocol, const char*>, 2> enum_names(FitProtocol) {
+  return {{{FitProtocol::cartpole, "cartpole"}, {FitProtocol::mujoco, "mujoco"}}};
+}
+
 struct FitModelConfig {
   std::string env = "stoch-cartpole";
   YAML::Node env_options;  // the env's own keys (e.g. fluid_density), checked by the env
-  std::string model = "ode";  // ode | sde | lode | lsde | ens
-  std::string protocol = "cartpole";  // cartpole | mujoco: data and schedule of the paper's two experiments
+  ModelKind model = ModelKind::ode;
+  FitProtocol protocol = FitProtocol::cartpole;  // data and schedule of the paper's two experiments
   std::uint64_t seed = 0;
   int max_updates = 0;  // cap on every training phase's updates (0: the paper's budget)
   DataConfig data;
