@@ -39,12 +39,18 @@ grep -q "^5,L=2.4/sde/remap,train_drift_rollout_mse," "$tmp/run/metrics.csv" ||
 
 # Resume: a rerun trains nothing; a lost cell is recomputed to the same numbers.
 cp "$tmp/run/adaptation.csv" "$tmp/first.csv"
-rm "$tmp/run/checkpoints/cells/L2.4-ode.csv"
+cp "$tmp/run/metrics.csv" "$tmp/first-metrics.csv"
+rm "$tmp/run/checkpoints/cells/L2.4-ode.pt"
+# A cell an older build finished (its row in cells/<cell>.csv, its metrics beside it) counts as done.
+rm "$tmp/run/checkpoints/cells/L1-ode.pt"
+grep "^stochastic,1,ode," "$tmp/first.csv" >"$tmp/run/checkpoints/cells/L1-ode.csv"
+grep ",L=1/ode[/,]" "$tmp/first-metrics.csv" | sed '1i step,phase,metric,value' >"$tmp/run/checkpoints/cells/L1-ode.metrics.csv"
 "$ndrl" run "$cfg" --out "$tmp/run" "${args[@]}" >"$tmp/log2" 2>&1 || { fail "rerun"; cat "$tmp/log2"; }
 grep -q "reusing the source policy" "$tmp/run/log.txt" || fail "the rerun trained the source policy again"
 [ "$(grep -c 'L=2.4/ode: inverse model' "$tmp/run/log.txt")" -eq 2 ] || fail "the lost cell was not recomputed once"
 [ "$(grep -c 'L=1/ode: inverse model' "$tmp/run/log.txt")" -eq 1 ] || fail "a finished cell was recomputed"
 cmp -s "$tmp/first.csv" "$tmp/run/adaptation.csv" || fail "the resumed run changed the results"
+cmp -s "$tmp/first-metrics.csv" "$tmp/run/metrics.csv" || fail "the resumed run changed metrics.csv"
 # A run directory from a build before target_stats existed resumes (this run leaves it at its
 # default) and its config.yaml is left as it was.
 grep -v "^target_stats:" "$tmp/run/config.yaml" >"$tmp/older.yaml"

@@ -446,12 +446,13 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
             c.target_env, c.pole_lengths.size(), c.fit.seed, out.string());
   auto env = envs::make_env(c.fit.env, c.fit.env_options, c.fit.seed);
   const auto& spec = env->spec();
-  const auto cells_dir = dir.checkpoints() / "cells";
-  std::filesystem::create_directories(cells_dir);
+  // The run's steps (nn/resume.hpp): the source models and policy (or another run's, reused),
+  // then one step per cell.
+  const nn::ResumeDir steps(dir.checkpoints());
 
   // The source models and policy, each checkpointed when done (or reused from sources_from).
   const bool reuse = !c.sources_from.empty();
-  const std::filesystem::path source_dir = reuse ? std::filesystem::path(c.sources_from) / "checkpoints" : dir.checkpoints();
+  const nn::ResumeDir source_steps(reuse ? std::filesystem::path(c.sources_from) / "checkpoints" : dir.checkpoints());
   // Their metrics: each finished source saves them, and a rerun takes them from there.
   const auto source_metrics_file = dir.checkpoints() / "source-metrics.csv";
   MetricsLog source_metrics;
@@ -459,19 +460,21 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
   const bool needs_models = has(c.policies, AdaptPolicy::ode) || has(c.policies, AdaptPolicy::sde);
   if (needs_models) {
     sources.models = std::make_unique<train::FittedModels>(c.fit, spec);
-    train::fit_or_load(*sources.models, *env, source_dir / "source-models.pt", source_metrics, source_metrics_file, reuse);
+    train::fit_or_load(*sources.models, *env, source_steps, "source-models", source_metrics, source_metrics_file, reuse);
   }
   if (has(c.policies, AdaptPolicy::ens)) {
     train::FitModelConfig ens_config = c.fit;
     ens_config.model = train::ModelKind::ens;
     sources.ensemble = std::make_unique<train::FittedModels>(ens_config, spec);
-    train::fit_or_load(*sources.ensemble, *env, source_dir / "source-ensemble.pt", source_metrics, source_metrics_file, reuse);
+    train::fit_or_load(*sources.ensemble, *env, source_steps, "source-ensemble", source_metrics, source_metrics_file,
+                       reuse);
   }
   sources.policy = std::make_unique<agents::Sac>(agents::SacDims::from_env(spec), c.sac, Rng::derive_seed(c.fit.seed, "source.sac.init"));
-  const auto policy_file = source_dir / "sac-source.pt";
-  if (std::filesystem::exists(policy_file)) {
-    sources.policy->load(policy_file);
-    if (!reuse) train::restore_step_metrics(policy_file, source_metrics, source_metrics_file);
+  const auto policy_file = source_steps.file("sac-source");
+  if (source_steps.done("sac-source")) {
+    sources.policy->load(policy_file);  // checked against this run's sizes first
+    nn::Checkpoint none;
+    if (!reuse) source_steps.restore("sac-source", none, &source_metrics, source_metrics_file);
     log->info("reusing the source policy in {}", policy_file.string());
   } else {
     if (reuse) throw BadInput("source policy '" + policy_file.string() + "' does not exist");
@@ -485,58 +488,81 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
     for (const auto& row : m.rows()) source_metrics.add(row.step, "source-sac." + row.phase, row.metric, row.value);
     nn::Checkpoint step;
     sources.policy->add_to(step, "sac");  // as Sac::save, with the metrics
-    train::save_step(step, policy_file, source_metrics, source_metrics_file);
+    source_steps.save("sac-source", step, source_metrics, source_metrics_file);
     log->info("source policy: {} episodes, {} steps, source-env return {:.1f} +- {:.1f}", r.episodes, r.env_steps,
               r.final_eval.mean_return, r.final_eval.std_return);
   }
 
-  // The cells: one result file and one metrics file each, the result written last.
+  // The cells: a step each, holding its result rows and its own metrics.
   const Adaptation adaptation(c, sources, spec);
-  auto cell_file = [&](double L, AdaptPolicy policy, const char* what) {
-    return cells_dir / ("L" + length_tag(L) + "-" + enum_name(policy) + what);
+  auto cell_step = [&](double L, AdaptPolicy policy) {
+    return "cells/L" + length_tag(L) + "-" + enum_name(policy);
+  };
+  const std::string efficiency_step = "cells/data-efficiency";
+  // A finished cell's rows and metrics: from its step, or from the <step>.csv (rows, written
+  // last) and <step>.metrics.csv files of an older build. False when the cell has not finished.
+  auto finished = [&](const std::string& step, std::string& rows, MetricsLog& metrics) {
+    if (steps.done(step)) {
+      nn::Checkpoint result;
+      result.add("rows", rows);
+      steps.restore(step, result, &metrics);
+      return true;
+    }
+    const auto older = dir.checkpoints() / (step + ".csv"), older_metrics = dir.checkpoints() / (step + ".metrics.csv");
+    if (!std::filesystem::exists(older)) return false;
+    rows = read_file(older);
+    metrics = std::filesystem::exists(older_metrics) ? MetricsLog::read(older_metrics) : MetricsLog();
+    return true;
+  };
+  auto save_cell = [&](const std::string& step, std::string rows, const MetricsLog& metrics) {
+    nn::Checkpoint result;
+    result.add("rows", rows);
+    steps.save(step, result, metrics);
   };
   auto write_metrics = [&] {
     MetricsLog all = source_metrics;
-    auto add = [&](const std::filesystem::path& file) {
-      if (!std::filesystem::exists(file)) return;
-      const MetricsLog part = MetricsLog::read(file);
+    auto add = [&](const std::string& step) {
+      std::string rows;
+      MetricsLog part;
+      if (!finished(step, rows, part)) return;
       for (const auto& row : part.rows()) all.add(row.step, row.phase, row.metric, row.value);
     };
     for (double L : c.pole_lengths)
-      for (const auto& p : c.policies) add(cell_file(L, p, ".metrics.csv"));
-    add(cells_dir / "data-efficiency.metrics.csv");
+      for (const auto& p : c.policies) add(cell_step(L, p));
+    add(efficiency_step);
     all.write(dir.file("metrics.csv"));
   };
   std::string table = "setting,pole_length,policy,seed,mean_return,std_return,episodes,mean_length\n";
   int done = 0, total = static_cast<int>(c.pole_lengths.size() * c.policies.size());
   for (double L : c.pole_lengths) {
     for (const AdaptPolicy policy : c.policies) {
-      const auto result = cell_file(L, policy, ".csv");
-      if (!std::filesystem::exists(result)) {
+      const auto step = cell_step(L, policy);
+      std::string row;
+      MetricsLog m;
+      if (!finished(step, row, m)) {
         const Activity in_cell("cell L=" + length_tag(L) + "/" + enum_name(policy));
-        MetricsLog m;
-        const std::string row = adaptation.run_cell(L, policy, m);
-        m.write(cell_file(L, policy, ".metrics.csv"));
-        write_file_atomic(result, row);
+        m = MetricsLog();
+        row = adaptation.run_cell(L, policy, m);
+        save_cell(step, row, m);
         write_metrics();
       }
-      table += read_file(result);
+      table += row;
       ++done;
       log->info("cell {}/{} done (L = {}, {})", done, total, length_tag(L), enum_name(policy));
     }
   }
   write_file_atomic(dir.file("adaptation.csv"), table);
   if (c.data_efficiency.enabled && needs_models) {
-    const auto result = cells_dir / "data-efficiency.csv";
-    if (!std::filesystem::exists(result)) {
+    std::string rows;
+    MetricsLog m;
+    if (!finished(efficiency_step, rows, m)) {
       const Activity measuring("data efficiency");
-      MetricsLog m;
-      const std::string rows = adaptation.data_efficiency(m);
-      m.write(cells_dir / "data-efficiency.metrics.csv");
-      write_file_atomic(result, rows);
+      m = MetricsLog();
+      rows = adaptation.data_efficiency(m);
+      save_cell(efficiency_step, rows, m);
     }
     write_file_atomic(dir.file("data_efficiency.csv"),
-                      "pole_length,model,train_windows,train_transitions,updates,val_mse_model,val_mse_raw\n" + read_file(result));
+                      "pole_length,model,train_windows,train_transitions,updates,val_mse_model,val_mse_raw\n" + rows);
   }
   write_metrics();
   log->info("wrote {}", dir.file("adaptation.csv").string());

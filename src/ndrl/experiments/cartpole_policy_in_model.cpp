@@ -50,20 +50,25 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
   auto env = envs::make_env(c.fit.env, c.fit.env_options, c.fit.seed);
   const auto& spec = env->spec();
 
-  MetricsLog metrics;  // each finished fit and policy saves it, and a rerun takes it from there
-  const std::filesystem::path model_dir = c.models_from.empty() ? dir.checkpoints() : std::filesystem::path(c.models_from) / "checkpoints";
+  // The run's steps (nn/resume.hpp): the models (or another run's, reused) and one SAC policy
+  // each, saved with the metrics so far when done.
+  MetricsLog metrics;
+  const nn::ResumeDir steps(dir.checkpoints());
+  const nn::ResumeDir model_steps(c.models_from.empty() ? dir.checkpoints()
+                                                        : std::filesystem::path(c.models_from) / "checkpoints");
 
   std::unique_ptr<train::FittedModels> models, ensemble;
   for (const PolicyEnv p : c.policies) {
     if ((p == PolicyEnv::ode || p == PolicyEnv::sde) && !models) {
       models = std::make_unique<train::FittedModels>(c.fit, spec);
-      train::fit_or_load(*models, *env, model_dir / "models.pt", metrics, dir.file("metrics.csv"), !c.models_from.empty());
+      train::fit_or_load(*models, *env, model_steps, "models", metrics, dir.file("metrics.csv"), !c.models_from.empty());
     }
     if (p == PolicyEnv::ens && !ensemble) {
       train::FitModelConfig ens_config = c.fit;
       ens_config.model = train::ModelKind::ens;
       ensemble = std::make_unique<train::FittedModels>(ens_config, spec);
-      train::fit_or_load(*ensemble, *env, model_dir / "ensemble.pt", metrics, dir.file("metrics.csv"), !c.models_from.empty());
+      train::fit_or_load(*ensemble, *env, model_steps, "ensemble", metrics, dir.file("metrics.csv"),
+                         !c.models_from.empty());
     }
   }
 
@@ -73,11 +78,21 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
   for (std::size_t i = 0; i < c.policies.size(); ++i) {
     const PolicyEnv kind = c.policies[i];
     const std::string policy = enum_name(kind);
-    const auto agent_file = dir.checkpoints() / ("sac-" + policy + ".pt");
-    const auto result_file = dir.checkpoints() / ("returns-" + policy + ".csv");
-    if (std::filesystem::exists(agent_file) && std::filesystem::exists(result_file)) {
-      log->info("policy {}: reusing the finished result in {}", policy, result_file.string());
-      train::restore_step_metrics(agent_file, metrics, dir.file("metrics.csv"));
+    // The step holds the agent and its final evaluation's rows; builds before this one kept the
+    // rows beside it, in returns-<policy>.csv, written after the agent.
+    const std::string step = "sac-" + policy;
+    const auto older_rows = dir.checkpoints() / ("returns-" + policy + ".csv");
+    std::string rows;
+    if (steps.done(step)) {
+      nn::Checkpoint result;
+      result.add_optional("returns", rows);
+      steps.restore(step, result);
+      if (rows.empty() && std::filesystem::exists(older_rows)) rows = read_file(older_rows);
+    }
+    if (!rows.empty()) {
+      log->info("policy {}: reusing the finished result in {}", policy, steps.file(step).string());
+      nn::Checkpoint none;
+      steps.restore(step, none, &metrics, dir.file("metrics.csv"));
     } else {
       const Activity training("SAC policy " + policy);
       const std::uint64_t policy_seed = Rng::derive(seed, "policy." + policy).next_u64();
@@ -103,20 +118,19 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
       log->info("policy {}: SAC in {} (up to {} episodes)", policy, train_env->spec().name, loop.n_episodes + 1);
       const auto result = agents::train_sac_cartpole(agent, *train_env, *eval_env, loop, &policy_metrics);
       for (const auto& row : policy_metrics.rows()) metrics.add(row.step, "sac-" + policy + "." + row.phase, row.metric, row.value);
-      std::string rows;
       for (std::size_t e = 0; e < result.final_eval.returns.size(); ++e)
         rows += csv_row(policy, e, result.final_eval.returns[e], result.final_eval.lengths[e], seed);
       rows += csv_row("#summary", result.final_eval.mean_return, result.final_eval.std_return,
                       result.final_eval.returns.size(), result.env_steps, result.updates);
-      nn::Checkpoint step;
-      agent.add_to(step, "sac");  // as Sac::save, with the metrics
-      train::save_step(step, agent_file, metrics, dir.file("metrics.csv"));
-      write_file_atomic(result_file, rows);
+      nn::Checkpoint entries;
+      agent.add_to(entries, "sac");  // as Sac::save, with the returns and the metrics
+      entries.add("returns", rows);
+      steps.save(step, entries, metrics, dir.file("metrics.csv"));
       log->info("policy {}: {} training steps, real-env return {:.1f} +- {:.1f} over {} episodes", policy,
                 result.env_steps, result.final_eval.mean_return, result.final_eval.std_return,
                 result.final_eval.returns.size());
     }
-    std::istringstream in(read_file(result_file));
+    std::istringstream in(rows);
     std::string line;
     while (std::getline(in, line)) {
       if (line.rfind("#summary,", 0) == 0)

@@ -50,18 +50,19 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
   auto env = envs::make_env(c.fit.env, c.fit.env_options, c.fit.seed);
   const auto& spec = env->spec();
 
-  // Each trained model is checkpointed, with the metrics so far, as soon as it is done, so a
-  // rerun resumes after it.
+  // Each trained model is a step of the run (nn/resume.hpp), saved with the metrics so far as
+  // soon as it is done, so a rerun resumes after it.
   MetricsLog metrics;
+  const nn::ResumeDir steps(dir.checkpoints());
 
   train::FittedModels models(c.fit, spec);
-  train::fit_or_load(models, *env, dir.checkpoints() / "models.pt", metrics, dir.file("metrics.csv"));
+  train::fit_or_load(models, *env, steps, "models", metrics, dir.file("metrics.csv"));
   train::FitModelConfig ens_config = c.fit;
   ens_config.model = train::ModelKind::ens;
   std::unique_ptr<train::FittedModels> ensemble;
   if (c.ensemble) {
     ensemble = std::make_unique<train::FittedModels>(ens_config, spec);
-    train::fit_or_load(*ensemble, *env, dir.checkpoints() / "ensemble.pt", metrics, dir.file("metrics.csv"));
+    train::fit_or_load(*ensemble, *env, steps, "ensemble", metrics, dir.file("metrics.csv"));
   }
 
   // Fresh real windows from an independent stream; every model starts from their s_0 and

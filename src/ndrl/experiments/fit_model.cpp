@@ -25,7 +25,10 @@ namespace ndrl::experiments {
 
 namespace {
 
-std::filesystem::path model_checkpoint(const std::filesystem::path& run_dir) { return run_dir / "checkpoints" / "model.pt"; }
+// The run's one step (nn/resume.hpp): the trained model, with the metrics of its fit.
+constexpr const char* kModelStep = "model";
+nn::ResumeDir run_steps(const std::filesystem::path& run_dir) { return nn::ResumeDir(run_dir / "checkpoints"); }
+std::filesystem::path model_checkpoint(const std::filesystem::path& run_dir) { return run_steps(run_dir).file(kModelStep); }
 
 }  // namespace
 
@@ -78,9 +81,8 @@ void run_fit_model(const train::FitModelConfig& c, const std::filesystem::path& 
   auto env = envs::make_env(c.env, c.env_options, c.seed);
   train::FittedModels models(c, env->spec());
   MetricsLog metrics;
-  models.fit(*env, metrics);
-  metrics.write(dir.file("metrics.csv"));
-  models.checkpoint().save(model_checkpoint(out));
+  // A rerun reuses the finished fit, or continues a killed one from its ".partial" save.
+  train::fit_or_load(models, *env, run_steps(out), kModelStep, metrics, dir.file("metrics.csv"));
   YAML::Node manifest(YAML::NodeType::Map);
   manifest["latest"] = "model.pt";
   manifest["kind"] = models.top->kind();
@@ -106,7 +108,7 @@ void run_sample(const std::filesystem::path& run_dir, const SampleOptions& optio
   require_fits_in_memory("episodes x horizon", std::to_string(options.episodes) + " x " + std::to_string(options.horizon),
                          static_cast<double>(options.episodes) * options.horizon * (spec.obs_dim + spec.act_dim + 3) * 2.0 * (12 + 8));
   train::FittedModels m(c, spec);
-  m.checkpoint().load(model_checkpoint(run_dir));
+  run_steps(run_dir).restore(kModelStep, m.checkpoint());
   const int horizon = replay.empty() ? options.horizon : std::min<int>(options.horizon, static_cast<int>(replay.size()) + 1);
   const int E = options.episodes, S = spec.obs_dim, A = spec.act_dim;
   Rng policy = Rng::derive(options.seed, "sample.policy");

@@ -61,9 +61,9 @@ RunState::~RunState() = default;
 
 namespace {
 
-std::filesystem::path checkpoint_file(const RunDir& dir, const std::string& what, int epochs_done) {
-  return dir.checkpoints() / (what + "-" + std::to_string(epochs_done) + ".pt");
-}
+// The loop's steps (nn/resume.hpp): after epoch e, "state-e" (everything but the models) and
+// "models-e"; the manifest names the last epoch saved.
+std::string step_name(const std::string& what, int epochs_done) { return what + "-" + std::to_string(epochs_done); }
 
 void register_windows(nn::Checkpoint& checkpoint, const std::string& prefix, train::WindowBuffer::State& s) {
   checkpoint.add(prefix + ".obs", s.obs);
@@ -108,7 +108,8 @@ void save_checkpoint(RunState& s, const RunDir& dir) {
   write_file_atomic(dir.file("eval.csv"), eval);
 
   const int e = s.progress.epochs_done;
-  if (s.models) s.models->checkpoint().save(checkpoint_file(dir, "models", e));
+  const nn::ResumeDir steps(dir.checkpoints());
+  if (s.models) steps.save(step_name("models", e), s.models->checkpoint());
   nn::Checkpoint state;
   s.agent.add_to(state, "sac");
   auto replay = s.replay.state();
@@ -133,10 +134,8 @@ void save_checkpoint(RunState& s, const RunDir& dir) {
              s.models ? s.models->gan_iterations() : 0,
              static_cast<std::int64_t>(s.metrics.size()),
              static_cast<std::int64_t>(s.eval_rows.size())};
-  std::vector<at::Tensor> scalars;
-  scalars.reserve(Counters::kCount);  // the checkpoint holds pointers to them: no reallocation
-  k.each([&](const char* name, std::int64_t v) { state.add(name, scalars.emplace_back(torch::tensor(v, torch::kLong))); });
-  state.save(checkpoint_file(dir, "state", e));
+  k.each([&](const char* name, std::int64_t& v) { state.add(name, v); });
+  steps.save(step_name("state", e), state);
 
   YAML::Node manifest(YAML::NodeType::Map);
   manifest["format"] = kFormat;
@@ -147,12 +146,13 @@ void save_checkpoint(RunState& s, const RunDir& dir) {
   manifest["phase"] = e == s.config.epochs ? "done" : "running";
   write_file_atomic(dir.checkpoints() / "manifest.yaml", yaml_text(manifest));
   for (int old = 0; old < e; ++old)
-    for (const char* what : {"state", "models"}) std::filesystem::remove(checkpoint_file(dir, what, old));
+    for (const char* what : {"state", "models"}) std::filesystem::remove(steps.file(step_name(what, old)));
 }
 
 bool restore_checkpoint(RunState& s, const RunDir& dir) {
   const auto manifest = dir.checkpoints() / "manifest.yaml";
   if (!std::filesystem::exists(manifest)) return false;
+  const nn::ResumeDir steps(dir.checkpoints());
   const std::string start_over = "; remove " + dir.checkpoints().string() + " to start the run over";
   const YAML::Node m = load_yaml_file(manifest);
   if (!m.IsMap() || !m["epochs_done"] || !m["epochs_done"].IsScalar())
@@ -169,7 +169,7 @@ bool restore_checkpoint(RunState& s, const RunDir& dir) {
   if (format != 1 && format != kFormat)
     throw BadInput("'" + manifest.string() + "' has checkpoint format " + std::to_string(format) + "; this build reads 1 and " +
                    std::to_string(kFormat) + start_over);
-  if (s.models) s.models->checkpoint().load(checkpoint_file(dir, "models", e));
+  if (s.models) steps.restore(step_name("models", e), s.models->checkpoint());
   nn::Checkpoint state;
   s.agent.add_to(state, "sac");
   agents::ReplayBuffer::State replay;
@@ -181,25 +181,20 @@ bool restore_checkpoint(RunState& s, const RunDir& dir) {
   state.add("stats.mean", stats_mean);
   state.add("stats.m2", stats_m2);
   Counters k;
-  std::vector<at::Tensor> scalars(Counters::kCount);
-  std::size_t i = 0;
   if (format == 1)
     state.add("counters", positional);
   else
-    k.each([&](const char* name, std::int64_t) { state.add(name, scalars[i++]); });
+    k.each([&](const char* name, std::int64_t& v) { state.add(name, v); });
   agents::ReplayBuffer::State pool;
   if (has_pool) pool.add_to(state, "model_pool");
-  state.load(checkpoint_file(dir, "state", e));
+  steps.restore(step_name("state", e), state);
   if (format == 1) {  // epochs_done, env_steps, sac_updates, episodes, stats count, model epochs, GAN iterations, rows
     const auto p = positional.contiguous();
     if (p.numel() != static_cast<std::int64_t>(Counters::kCount))
-      throw BadInput("checkpoint '" + checkpoint_file(dir, "state", e).string() + "' has " + std::to_string(p.numel()) +
+      throw BadInput("checkpoint '" + steps.file(step_name("state", e)).string() + "' has " + std::to_string(p.numel()) +
                      " counters, not " + std::to_string(Counters::kCount) + start_over);
-    i = 0;
+    std::size_t i = 0;
     k.each([&](const char*, std::int64_t& v) { v = p.data_ptr<std::int64_t>()[i++]; });
-  } else {
-    i = 0;
-    k.each([&](const char*, std::int64_t& v) { v = scalars[i++].item<std::int64_t>(); });
   }
   s.replay.restore(replay);
   if (has_pool) {

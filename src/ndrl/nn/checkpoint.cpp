@@ -29,6 +29,10 @@ void Checkpoint::add(const std::string& name, torch::nn::Module& module) { modul
 void Checkpoint::add(const std::string& name, torch::optim::Optimizer& optimizer) { optimizers_[name] = &optimizer; }
 void Checkpoint::add(const std::string& name, at::Tensor& tensor) { tensors_[name] = &tensor; }
 void Checkpoint::add_optional(const std::string& name, at::Tensor& tensor) { optional_tensors_[name] = &tensor; }
+void Checkpoint::add(const std::string& name, std::int64_t& value) { counters_[name] = &value; }
+void Checkpoint::add(const std::string& name, double& value) { doubles_[name] = &value; }
+void Checkpoint::add(const std::string& name, std::string& text) { texts_[name] = &text; }
+void Checkpoint::add_optional(const std::string& name, std::string& text) { optional_texts_[name] = &text; }
 
 std::string Checkpoint::to_bytes() const {
   torch::serialize::OutputArchive archive;
@@ -45,6 +49,10 @@ std::string Checkpoint::to_bytes() const {
   for (const auto& [name, tensor] : tensors_) archive.write("tensor." + name, *tensor);
   for (const auto& [name, tensor] : optional_tensors_)
     if (tensor->defined()) archive.write("tensor." + name, *tensor);
+  for (const auto& [name, value] : counters_) archive.write("tensor." + name, torch::tensor(*value, torch::kLong));
+  for (const auto& [name, value] : doubles_) archive.write("tensor." + name, torch::tensor(*value, torch::kDouble));
+  for (const auto& [name, text] : texts_) archive.write("tensor." + name, bytes_tensor(*text));
+  for (const auto& [name, text] : optional_texts_) archive.write("tensor." + name, bytes_tensor(*text));
   std::ostringstream out;
   archive.save_to(out);
   return out.str();
@@ -74,6 +82,24 @@ void Checkpoint::from_bytes(const std::string& bytes, const std::string& source)
     for (const auto& [name, tensor] : optional_tensors_) {
       at::Tensor value;
       *tensor = archive.try_read("tensor." + name, value) ? value : at::Tensor();
+    }
+    const auto scalar = [&](const std::string& name, c10::ScalarType type) {
+      at::Tensor value;
+      archive.read("tensor." + name, value);
+      if (value.numel() != 1 || value.scalar_type() != type)
+        throw BadInput("checkpoint '" + source + "': entry '" + name + "' is not one " + c10::toString(type));
+      return value;
+    };
+    for (const auto& [name, value] : counters_) *value = scalar(name, at::kLong).item<std::int64_t>();
+    for (const auto& [name, value] : doubles_) *value = scalar(name, at::kDouble).item<double>();
+    for (const auto& [name, text] : texts_) {
+      at::Tensor value;
+      archive.read("tensor." + name, value);
+      *text = tensor_bytes(value);
+    }
+    for (const auto& [name, text] : optional_texts_) {
+      at::Tensor value;
+      if (archive.try_read("tensor." + name, value)) *text = tensor_bytes(value);
     }
   } catch (const c10::Error& e) {
     std::string what = e.what_without_backtrace();

@@ -27,6 +27,13 @@ class Checkpoint {
   void add(const std::string& name, at::Tensor& tensor);
   // A tensor that files of older builds lack: restored when the file has it, else left undefined.
   void add_optional(const std::string& name, at::Tensor& tensor);
+  // Counters, exact doubles and texts, each under its own name (as a 0-d int64 or float64
+  // tensor, or as bytes).
+  void add(const std::string& name, std::int64_t& value);
+  void add(const std::string& name, double& value);
+  void add(const std::string& name, std::string& text);
+  // A text that files of older builds lack: restored when the file has it, else left as it is.
+  void add_optional(const std::string& name, std::string& text);
 
   void save(const std::filesystem::path& path) const;
   void load(const std::filesystem::path& path);
@@ -38,6 +45,9 @@ class Checkpoint {
   std::map<std::string, torch::optim::Optimizer*> optimizers_;
   std::map<std::string, at::Tensor*> tensors_;
   std::map<std::string, at::Tensor*> optional_tensors_;
+  std::map<std::string, std::int64_t*> counters_;
+  std::map<std::string, double*> doubles_;
+  std::map<std::string, std::string*> texts_, optional_texts_;
 };
 
 // Text as a uint8 tensor, and back.

@@ -275,39 +275,19 @@ void FittedModels::fit_gan(dynamics::TransitionModel& model, const WindowSet& tr
                  gan.critic_loss, gan.generator_loss, gan.gradient_penalty, gan.w_distance);
 }
 
-void save_step(nn::Checkpoint step, const std::filesystem::path& file, const MetricsLog& metrics,
-               const std::filesystem::path& metrics_file) {
-  metrics.write(metrics_file);
-  nn::MetricsTensors log(metrics);
-  log.add_to(step, "metrics.");
-  step.save(file);
-}
-
-void restore_step_metrics(const std::filesystem::path& file, MetricsLog& metrics,
-                          const std::filesystem::path& metrics_file) {
-  nn::Checkpoint step;
-  nn::MetricsTensors log;
-  log.add_to(step, "metrics.", /*optional=*/true);
-  step.load(file);
-  if (log.present())
-    metrics = log.log(file.string());
-  else if (std::filesystem::exists(metrics_file))
-    metrics = MetricsLog::read(metrics_file);
-}
-
-void fit_or_load(FittedModels& models, envs::Env& env, const std::filesystem::path& checkpoint, MetricsLog& metrics,
-                 const std::filesystem::path& metrics_file, bool another_run) {
-  if (std::filesystem::exists(checkpoint)) {
-    models.checkpoint().load(checkpoint);
-    if (!another_run) restore_step_metrics(checkpoint, metrics, metrics_file);
-    logger()->info("reusing the trained models in {}", checkpoint.string());
+void fit_or_load(FittedModels& models, envs::Env& env, const nn::ResumeDir& steps, const std::string& step,
+                 MetricsLog& metrics, const std::filesystem::path& metrics_file, bool another_run) {
+  const auto file = steps.file(step);
+  if (steps.done(step)) {
+    steps.restore(step, models.checkpoint(), another_run ? nullptr : &metrics, metrics_file);
+    logger()->info("reusing the trained models in {}", file.string());
     return;
   }
-  if (another_run) throw BadInput("trained models '" + checkpoint.string() + "' do not exist");
-  const Activity fitting("fitting " + checkpoint.filename().string());
-  const auto partial = checkpoint.string() + ".partial";
+  if (another_run) throw BadInput("trained models '" + file.string() + "' do not exist");
+  const Activity fitting("fitting " + file.filename().string());
+  const auto partial = file.string() + ".partial";
   models.fit(env, metrics, partial);
-  save_step(models.checkpoint(), checkpoint, metrics, metrics_file);
+  steps.save(step, models.checkpoint(), metrics, metrics_file);
   std::filesystem::remove(partial);
 }
 

@@ -23,6 +23,7 @@
 #include "ndrl/dynamics/neural_sde.hpp"
 #include "ndrl/envs/env.hpp"
 #include "ndrl/nn/checkpoint.hpp"
+#include "ndrl/nn/resume.hpp"
 #include "ndrl/train/ensemble_fit.hpp"
 #include "ndrl/train/fit.hpp"
 #include "ndrl/train/wgan.hpp"
@@ -183,24 +184,12 @@ class FittedModels {
   std::int64_t model_epochs_ = 0, gan_iterations_ = 0;
 };
 
-// Metrics across kills. Each step of a run that logs metrics (a fit, a SAC policy) ends with
-// save_step: it rewrites the metrics file, then saves the checkpoint that marks the step done
-// with the whole log in it. A rerun takes the log from the last checkpoint it reuses
-// (restore_step_metrics), never from the file: a step killed between the two writes left its
-// rows in the file, and logs them again when it runs again.
-void save_step(nn::Checkpoint step, const std::filesystem::path& file, const MetricsLog& metrics,
-               const std::filesystem::path& metrics_file);
-// `metrics` becomes the log saved in checkpoint `file`; a checkpoint of an older build holds
-// none, and then it becomes the metrics file's rows, as those builds resumed.
-void restore_step_metrics(const std::filesystem::path& file, MetricsLog& metrics,
-                          const std::filesystem::path& metrics_file);
-
-// Loads `models` from `checkpoint` when the file exists (and takes the metrics log saved in it);
-// otherwise fits them on `env`, adds their training metrics to `metrics` and saves both
-// (save_step), so a rerun resumes after every finished fit. With another_run, the checkpoint
-// belongs to another run directory (models reused from it): a missing one is BadInput, and the
-// metrics, that run's, are not taken.
-void fit_or_load(FittedModels& models, envs::Env& env, const std::filesystem::path& checkpoint, MetricsLog& metrics,
-                 const std::filesystem::path& metrics_file, bool another_run = false);
+// Loads `models` from step `step` of `steps` when it is done (and takes the metrics log saved
+// in it); otherwise fits them on `env` (a killed fit continues from its ".partial" save), adds
+// their training metrics to `metrics` and saves the step with the log (nn/resume.hpp), so a
+// rerun resumes after every finished fit. With another_run, `steps` is another run's (models
+// reused from it): a missing step is BadInput, and the metrics, that run's, are not taken.
+void fit_or_load(FittedModels& models, envs::Env& env, const nn::ResumeDir& steps, const std::string& step,
+                 MetricsLog& metrics, const std::filesystem::path& metrics_file, bool another_run = false);
 
 }  // namespace ndrl::train
