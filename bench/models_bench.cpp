@@ -136,7 +136,7 @@ void GanIteration(benchmark::State& state, const Sizes& s) {
   dynamics::CriticConfig cc;
   if (s.cartpole) {
     cc.hidden.assign(5, 100);
-    cc.activation = "leaky_relu";
+    cc.activation = nn::Activation::leaky_relu;
     cc.layer_norm = false;
     cc.tanh_output = true;
     cc.include_actions = true;

@@ -154,7 +154,7 @@ struct Setup {
     agents::MpcConfig config;
     config.population = static_cast<int>(kPopulation);
     config.horizon = static_cast<int>(kHorizon);
-    config.precision = nn::precision_name(precision);
+    config.precision = precision;
     planner = std::make_unique<agents::MpcPlanner>(config, spec);
     start = model->init(at::normal(0.0, 1.0, {1, spec.obs_dim}, init_gen), init_gen);
   }

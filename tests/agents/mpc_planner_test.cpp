@@ -323,7 +323,7 @@ TEST(MpcPlanner, Bf16ComparisonSeesTheSameDrawsAndChangesNothingExecuted) {
   const auto& [spec, sde, agent, stats, obs] = setup;
   auto planner_with = [&](const std::string& precision, bool compare) {
     auto config = config_of(256, 5, 0.99);
-    config.precision = precision;
+    config.precision = nn::parse_precision(precision, "planning.precision");
     config.compare_f32 = compare;
     return std::make_unique<MpcPlanner>(config, spec);
   };
@@ -396,7 +396,6 @@ TEST(MpcPlanner, BadConfigValuesNameTheField) {
       {"planning.population", [](MpcConfig& c) { c.population = 0; }},
       {"planning.horizon", [](MpcConfig& c) { c.horizon = 0; }},
       {"planning.gamma", [](MpcConfig& c) { c.gamma = 1.5; }},
-      {"planning.precision", [](MpcConfig& c) { c.precision = "fp16"; }},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.field);

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/metrics.hpp"
 #include "ndrl/nn/checkpoint.hpp"
@@ -405,9 +406,14 @@ TEST(GaussianEnsemble, ConfigValidationNamesTheField) {
   c = {};
   c.min_logvar = 1.0;
   expect_bad(c, "model.ens.max_logvar");
-  c = {};
-  c.activation = "swish";
-  expect_bad(c, "model.ens.activation");
+  try {  // an activation outside the list is refused when the config is read
+    c = {};
+    ConfigReader::read(YAML::Load("{activation: swish}"), "model.ens", c);
+    ADD_FAILURE() << "swish was read";
+  } catch (const BadInput& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'model.ens.activation' = swish: must be one of none, relu, leaky_relu, tanh, silu"),
+              std::string::npos) << e.what();
+  }
   EnsembleFitConfig f;
   EXPECT_NO_THROW(f.validate("fit"));
   f.holdout_ratio = 0.0;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
 #include "ndrl/dynamics/neural_ode.hpp"
 #include "ndrl/nn/checkpoint.hpp"
@@ -39,7 +40,7 @@ TEST(Remap, IdentityInitLeavesTheSourceDriftUnchanged) {
   auto target = std::make_shared<NeuralOde>(source->dims(), source->config());
   nn::copy_state(*target, *source);
   RemapConfig remap;
-  remap.init = "identity";
+  remap.init = RemapInit::identity;
   auto gen = nn::make_generator(4);
   target->add_remap(remap, gen);
   torch::NoGradGuard no_grad;
@@ -60,7 +61,7 @@ TEST(Remap, IdentityInitLeavesTheSourceDriftUnchanged) {
 
 TEST(Remap, IdentityInitNeedsOneHiddenLayerWideEnough) {
   RemapConfig remap;
-  remap.init = "identity";
+  remap.init = RemapInit::identity;
   remap.n_hidden = 2;
   EXPECT_THROW(remap.validate("remap", 4), BadInput);
   remap.n_hidden = 1;
@@ -68,8 +69,7 @@ TEST(Remap, IdentityInitNeedsOneHiddenLayerWideEnough) {
   EXPECT_THROW(remap.validate("remap", 4), BadInput);
   remap.width = 8;
   EXPECT_NO_THROW(remap.validate("remap", 4));
-  remap.init = "zeros";
-  EXPECT_THROW(remap.validate("remap", 4), BadInput);
+  EXPECT_THROW(ConfigReader::read(YAML::Load("{init: zeros}"), "remap", remap), BadInput);
 }
 
 TEST(CopyState, CopiesParametersAndBuffersAndRejectsMissingNames) {

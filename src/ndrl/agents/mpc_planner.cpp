@@ -25,8 +25,7 @@ void MpcConfig::validate(const std::string& prefix) const {
   require_fits_in_memory(join_field(prefix, "population"), std::to_string(population),
                          4096.0 * population * (horizon + 1));
   require(gamma >= 0.0 && gamma <= 1.0, join_field(prefix, "gamma"), gamma, "must be in [0, 1]");
-  nn::require_precision_supported(nn::parse_precision(precision, join_field(prefix, "precision")),
-                                  join_field(prefix, "precision"));
+  nn::require_precision_supported(precision, join_field(prefix, "precision"));
 }
 
 namespace {
@@ -46,7 +45,7 @@ envs::TaskOptions task_options(const MpcConfig& config) {
 MpcPlanner::MpcPlanner(const MpcConfig& config, const envs::EnvSpec& spec)
     : config_(validated(config)),
       task_(spec, task_options(config)),
-      precision_(nn::parse_precision(config_.precision, "planning.precision")) {
+      precision_(config_.precision) {
   const std::int64_t K = config_.population, H = config_.horizon;
   rewards_ = torch::empty({K, H});   // [K, H]
   first_actions_ = torch::empty({K, spec.act_dim});  // [K, A]

@@ -40,7 +40,7 @@ struct MpcConfig {
   TerminalAction terminal_action = TerminalAction::code;
   // The candidate rollouts' matrix products (nn/fused.hpp): f32, or bf16 weights and activations
   // with float32 accumulation (CPUs with AVX512_BF16 only). Training stays float32.
-  std::string precision = "f32";
+  nn::Precision precision = nn::Precision::f32;
   // With precision bf16: also plan each step in f32 on a copy of the generator (the same draws)
   // and count how often the two pick the same candidate and the f32 value lost by bf16's pick
   // (MpcPlanner::comparison). The executed plan and its draws are those of bf16 alone.

@@ -9,7 +9,6 @@ namespace ndrl::dynamics {
 void CriticConfig::validate(const std::string& prefix) const {
   require(!hidden.empty(), join_field(prefix, "hidden"), "[]", "must list at least one hidden width");
   for (int w : hidden) require(w >= 1, join_field(prefix, "hidden"), w, "widths must be >= 1");
-  nn::parse_activation(activation, join_field(prefix, "activation"));
 }
 
 WganCriticImpl::WganCriticImpl(int obs_dim, int act_dim, int window, const CriticConfig& config) : config_(config) {
@@ -18,7 +17,7 @@ WganCriticImpl::WganCriticImpl(int obs_dim, int act_dim, int window, const Criti
   spec.in = window * (obs_dim + (config.include_actions ? act_dim : 0));
   spec.out = 1;
   spec.hidden = config.hidden;
-  spec.activation = nn::parse_activation(config.activation, "model.critic.activation");
+  spec.activation = config.activation;
   spec.layer_norm = config.layer_norm;
   spec.output_activation = config.tanh_output ? nn::Activation::tanh : nn::Activation::none;
   net_ = register_module("net", nn::Mlp(spec));

@@ -11,7 +11,7 @@ namespace ndrl::dynamics {
 
 struct CriticConfig {
   std::vector<int> hidden{100, 64, 64};  // CartPole preset: 5 x 100
-  std::string activation = "tanh";       // CartPole: leaky_relu
+  nn::Activation activation = nn::Activation::tanh;       // CartPole: leaky_relu
   bool layer_norm = true;                // CartPole: false
   bool tanh_output = false;              // CartPole: true (bounded score, D8)
   bool include_actions = false;          // CartPole: true (D15); MuJoCo ignores actions

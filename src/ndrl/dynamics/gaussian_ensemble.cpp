@@ -15,7 +15,6 @@ void EnsembleConfig::validate(const std::string& prefix) const {
   require(!hidden.empty(), join_field(prefix, "hidden"), "[]", "must list at least one hidden width");
   for (std::size_t i = 0; i < hidden.size(); ++i)
     require(hidden[i] >= 1, join_field(prefix, "hidden") + "[" + std::to_string(i) + "]", hidden[i], "must be >= 1");
-  nn::parse_activation(activation, join_field(prefix, "activation"));
   require(max_logvar > min_logvar, join_field(prefix, "max_logvar"), max_logvar, "must be > min_logvar");
   require(weight_decay.size() == hidden.size() + 1, join_field(prefix, "weight_decay"), weight_decay.size(),
           "must list one coefficient per layer (hidden layers + output)");
@@ -55,7 +54,7 @@ EnsemblePrediction chunked(std::int64_t rows, std::int64_t chunk, std::int64_t d
 GaussianEnsemble::GaussianEnsemble(ModelDims dims, const EnsembleConfig& config, at::Generator& gen)
     : TransitionModel(dims), config_(config) {
   config_.validate("model.ens");
-  activation_ = nn::parse_activation(config_.activation, "model.ens.activation");
+  activation_ = config_.activation;
   const auto opts = torch::TensorOptions().dtype(torch::kFloat32);
   std::int64_t fan_in = input_dim();
   for (std::size_t l = 0; l <= config_.hidden.size(); ++l) {

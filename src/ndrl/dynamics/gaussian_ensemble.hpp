@@ -26,7 +26,7 @@ struct EnsembleConfig {
   int members = 7;
   int elites = 5;
   std::vector<int> hidden{200, 200, 200, 200};
-  std::string activation = "silu";  // swish
+  nn::Activation activation = nn::Activation::silu;  // swish
   double max_logvar = 0.5;          // soft bounds of every output's log-variance
   double min_logvar = -10.0;
   // The reference freezes the bounds (a quirk); the original MBPO learns them and adds

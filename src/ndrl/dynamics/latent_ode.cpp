@@ -16,17 +16,15 @@ void LatentOdeConfig::validate(const std::string& prefix) const {
   require(head_hidden >= 1, join_field(prefix, "head_hidden"), head_hidden, "must be >= 1");
   require(field_width >= 1, join_field(prefix, "field_width"), field_width, "must be >= 1");
   require(field_hidden >= 1, join_field(prefix, "field_hidden"), field_hidden, "must be >= 1");
-  nn::parse_activation(field_activation, join_field(prefix, "field_activation"));
   require(kl_weight >= 0.0 && std::isfinite(kl_weight), join_field(prefix, "kl_weight"), kl_weight,
           "must be finite and >= 0");
-  parse_solver(solver, join_field(prefix, "solver"));
   require(substeps >= 1 && substeps <= 1000, join_field(prefix, "substeps"), substeps, "must be in [1, 1000]");
 }
 
 LatentOde::LatentOde(ModelDims dims, const LatentOdeConfig& config)
     : TransitionModel(dims),
       config_(config),
-      solver_(parse_solver(config.solver, "model.lode.solver")),
+      solver_(config.solver),
       fused_transform_(std::make_shared<nn::FusedMlp>()),
       fused_emission_(std::make_shared<nn::FusedMlp>()) {
   config_.validate("model.lode");
@@ -38,7 +36,7 @@ LatentOde::LatentOde(ModelDims dims, const LatentOdeConfig& config)
   transform_ = register_module("transform", torch::nn::Linear(A + L + S, L));
   field_ = register_module(
       "field", nn::Mlp(nn::MlpSpec::uniform(L, L, config_.field_width, config_.field_hidden,
-                                            nn::parse_activation(config_.field_activation, "model.lode.field_activation"))));
+                                            config_.field_activation)));
   emission_ = register_module("emission", torch::nn::Linear(L, S));
 }
 

@@ -28,9 +28,9 @@ struct LatentOdeConfig {
   int head_hidden = 25;         // posterior head's hidden width
   int field_width = 128;        // f_z: n_hidden layers of this width, Tanh
   int field_hidden = 2;
-  std::string field_activation = "tanh";
+  nn::Activation field_activation = nn::Activation::tanh;
   double kl_weight = 0.99;      // ELBO: MSE_mean + kl_weight * KL_sum (no annealing)
-  std::string solver = "rk4_38";  // the code's fixed-grid RK4; the paper says euler (§11 item 2)
+  Solver solver = Solver::rk4_38;  // the code's fixed-grid RK4; the paper says euler (§11 item 2)
   int substeps = 1;             // integrator steps of f_z per env step
 
   template <class V>

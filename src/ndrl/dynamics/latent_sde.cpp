@@ -14,7 +14,6 @@ namespace ndrl::dynamics {
 void LatentSdeConfig::validate(const std::string& prefix) const {
   require(width >= 1, join_field(prefix, "width"), width, "must be >= 1");
   require(n_hidden >= 1, join_field(prefix, "n_hidden"), n_hidden, "must be >= 1");
-  nn::parse_activation(activation, join_field(prefix, "activation"));
 }
 
 LatentSde::LatentSde(std::shared_ptr<LatentOde> drift, const LatentSdeConfig& config)
@@ -27,7 +26,7 @@ LatentSde::LatentSde(std::shared_ptr<LatentOde> drift, const LatentSdeConfig& co
   register_module("drift", drift_);
   diffusion_ = register_module(
       "diffusion", nn::Mlp(nn::MlpSpec::uniform(A + S + L, L, config_.width, config_.n_hidden,
-                                                nn::parse_activation(config_.activation, "model.lsde.activation"))));
+                                                config_.activation)));
   emission_ = register_module("emission", torch::nn::Linear(L, S));
   add_generator_part(diffusion_.ptr());
   add_generator_part(emission_.ptr());

@@ -5,6 +5,8 @@
 // Filtering is the L-ODE's deterministic filter: no diffusion, no E_sigma (§11 item 16).
 #pragma once
 
+#include "ndrl/nn/mlp.hpp"
+
 #include <torch/nn/modules/linear.h>
 
 #include <memory>
@@ -19,7 +21,7 @@ namespace ndrl::dynamics {
 struct LatentSdeConfig {
   int width = 100;  // g: n_hidden layers of `width`, Tanh, output L (any sign)
   int n_hidden = 2;
-  std::string activation = "tanh";
+  nn::Activation activation = nn::Activation::tanh;
   SdeNoise noise = SdeNoise::scalar;  // scalar: one Brownian motion per sample shared by all L dims; diagonal
   bool clip = true;              // clamp s' to the normalised training data's range
 

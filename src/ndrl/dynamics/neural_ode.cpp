@@ -10,28 +10,25 @@ namespace ndrl::dynamics {
 void NeuralOdeConfig::validate(const std::string& prefix) const {
   require(width >= 1, join_field(prefix, "width"), width, "must be >= 1");
   require(n_hidden >= 1, join_field(prefix, "n_hidden"), n_hidden, "must be >= 1");
-  nn::parse_activation(activation, join_field(prefix, "activation"));
-  parse_solver(solver, join_field(prefix, "solver"));
   require(substeps >= 1 && substeps <= 1000, join_field(prefix, "substeps"), substeps, "must be in [1, 1000]");
 }
 
 NeuralOde::NeuralOde(ModelDims dims, const NeuralOdeConfig& config)
-    : TransitionModel(dims), config_(config), solver_(parse_solver(config.solver, "model.ode.solver")) {
+    : TransitionModel(dims), config_(config), solver_(config.solver) {
   config_.validate("model.ode");
   field_ = register_module(
       "field", nn::Mlp(nn::MlpSpec::uniform(dims.act_dim + dims.obs_dim, dims.obs_dim, config.width, config.n_hidden,
-                                            nn::parse_activation(config.activation, "model.ode.activation"))));
+                                            config.activation)));
 }
 
 void RemapConfig::validate(const std::string& prefix, int obs_dim) const {
   require(width >= 1, join_field(prefix, "width"), width, "must be >= 1");
   require(n_hidden >= 1, join_field(prefix, "n_hidden"), n_hidden, "must be >= 1");
-  const auto act = nn::parse_activation(activation, join_field(prefix, "activation"));
-  require_one_of(join_field(prefix, "init"), init, {"default", "identity"});
-  if (init == "identity") {
+  const auto act = activation;
+  if (init == RemapInit::identity) {
     require(n_hidden == 1, join_field(prefix, "n_hidden"), n_hidden, "must be 1 with init identity");
     require(act == nn::Activation::leaky_relu || act == nn::Activation::relu, join_field(prefix, "activation"),
-            activation, "must be leaky_relu or relu with init identity");
+            enum_name(activation), "must be leaky_relu or relu with init identity");
     require(width >= 2 * obs_dim, join_field(prefix, "width"), width, "must be >= 2 x obs dims with init identity");
   }
 }
@@ -40,10 +37,10 @@ std::vector<at::Tensor> NeuralOde::add_remap(const RemapConfig& remap, at::Gener
   const int S = dims().obs_dim, A = dims().act_dim;
   remap.validate("remap", S);
   require(!has_remap(), "remap", "twice", "a drift takes one remap");
-  const auto act = nn::parse_activation(remap.activation, "remap.activation");
+  const auto act = remap.activation;
   remap_ = register_module("remap", nn::Mlp(nn::MlpSpec::uniform(S + A, S, remap.width, remap.n_hidden, act)));
   nn::init_default(*remap_, gen);
-  if (remap.init == "identity") {
+  if (remap.init == RemapInit::identity) {
     // With phi(x) = leaky_relu(x), phi(x) - phi(-x) = (1 + slope) x for every x: hidden unit j
     // carries +f_j, unit S + j carries -f_j, and the output recombines them.
     const double slope = act == nn::Activation::leaky_relu ? 0.2 : 0.0;

@@ -2,6 +2,7 @@
 // (envs-and-cartpole.md §4, mujoco-pipeline.md §3.1). Action first, then state; autonomous.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,8 @@ namespace ndrl::dynamics {
 struct NeuralOdeConfig {
   int width = 100;
   int n_hidden = 3;  // MuJoCo 3 x 100; the CartPole preset uses 4 x 100
-  std::string activation = "leaky_relu";
-  std::string solver = "euler";
+  nn::Activation activation = nn::Activation::leaky_relu;
+  Solver solver = Solver::euler;
   int substeps = 1;  // integrator steps per env step
 
   template <class V>
@@ -32,13 +33,18 @@ struct NeuralOdeConfig {
 // Adaptation to a changed env (envs-and-cartpole.md §9.2, the authors' code): the drift becomes
 // f_tar(a, s) = R([f_src(a, s); a]) with the source field f_src frozen and only the remap R
 // trained. The paper instead fine-tunes the final layer (D5).
+// How the remap starts: default, PyTorch's default init (the code); identity, R(f, a) = f exactly
+// (needs n_hidden 1, leaky_relu or relu, width >= 2 S), so adaptation starts at the source drift.
+enum class RemapInit { standard, identity };
+inline constexpr std::array<std::pair<RemapInit, const char*>, 2> enum_names(RemapInit) {
+  return {{{RemapInit::standard, "default"}, {RemapInit::identity, "identity"}}};
+}
+
 struct RemapConfig {
   int width = 64;
   int n_hidden = 1;
-  std::string activation = "leaky_relu";
-  // default: PyTorch's default init (the code); identity: R(f, a) = f exactly at the start
-  // (needs n_hidden 1, leaky_relu or relu, width >= 2 S), so adaptation starts at the source drift.
-  std::string init = "default";
+  nn::Activation activation = nn::Activation::leaky_relu;
+  RemapInit init = RemapInit::standard;
 
   template <class V>
   void fields(V& v) {

@@ -12,7 +12,6 @@ namespace ndrl::dynamics {
 void NeuralSdeConfig::validate(const std::string& prefix) const {
   require(width >= 1, join_field(prefix, "width"), width, "must be >= 1");
   require(n_hidden >= 1, join_field(prefix, "n_hidden"), n_hidden, "must be >= 1");
-  nn::parse_activation(activation, join_field(prefix, "activation"));
   require(projection_width >= 1, join_field(prefix, "projection_width"), projection_width, "must be >= 1");
   require(substeps >= 1 && substeps <= 1000, join_field(prefix, "substeps"), substeps, "must be in [1, 1000]");
 }
@@ -24,7 +23,7 @@ NeuralSde::NeuralSde(std::shared_ptr<NeuralOde> drift, const NeuralSdeConfig& co
   register_module("drift", drift_);
   diffusion_ = register_module(
       "diffusion", nn::Mlp(nn::MlpSpec::uniform(d.act_dim + d.obs_dim, d.obs_dim, config.width, config.n_hidden,
-                                                nn::parse_activation(config.activation, "model.sde.activation"))));
+                                                config.activation)));
   if (config_.projection)
     projection_ = register_module("projection", nn::Mlp(nn::MlpSpec::uniform(d.obs_dim, d.obs_dim, config.projection_width,
                                                                               1, nn::Activation::leaky_relu)));

@@ -3,6 +3,8 @@
 //   s' = clip(s + dt f(a, s) + g(a, s) sqrt(dt) eps),  eps scalar per sample (or diagonal).
 #pragma once
 
+#include "ndrl/nn/mlp.hpp"
+
 #include <memory>
 #include <string>
 
@@ -14,7 +16,7 @@ namespace ndrl::dynamics {
 struct NeuralSdeConfig {
   int width = 100;
   int n_hidden = 2;
-  std::string activation = "tanh";  // MuJoCo 2 x 100 Tanh; the CartPole preset 2 x 32 LeakyReLU
+  nn::Activation activation = nn::Activation::tanh;  // MuJoCo 2 x 100 Tanh; the CartPole preset 2 x 32 LeakyReLU
   SdeNoise noise = SdeNoise::scalar;  // scalar: one Brownian motion per sample; diagonal: one per dim
   bool clip = true;                 // clamp to the normalised training data's range (MuJoCo code)
   bool projection = false;          // the paper's Eq. 10 output MLP s_bar = P(s_hat) (absent in the code)

@@ -8,21 +8,9 @@
 
 namespace ndrl::dynamics {
 
-Solver parse_solver(const std::string& name, const std::string& field) {
-  require_one_of(field, name, {"euler", "rk4", "rk4_38"});
-  if (name == "rk4") return Solver::rk4;
-  if (name == "rk4_38") return Solver::rk4_38;
-  return Solver::euler;
-}
+Solver parse_solver(const std::string& name, const std::string& field) { return parse_enum<Solver>(field, name); }
 
-const char* solver_name(Solver s) {
-  switch (s) {
-    case Solver::euler: return "euler";
-    case Solver::rk4: return "rk4";
-    case Solver::rk4_38: return "rk4_38";
-  }
-  return "?";
-}
+const char* solver_name(Solver s) { return enum_name(s); }
 
 at::Tensor ode_step(Solver solver, const VectorField& f, const at::Tensor& y, double h) {
   switch (solver) {

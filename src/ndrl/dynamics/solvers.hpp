@@ -4,6 +4,7 @@
 
 #include <ATen/core/Tensor.h>
 
+#include <array>
 #include <functional>
 #include <string>
 
@@ -16,6 +17,9 @@ enum class Solver {
   rk4,     // classical Runge-Kutta (1, 2, 2, 1) / 6
   rk4_38,  // the 3/8-rule variant (torchdiffeq's fixed-grid "rk4", used by the latent ODE)
 };
+inline constexpr std::array<std::pair<Solver, const char*>, 3> enum_names(Solver) {
+  return {{{Solver::euler, "euler"}, {Solver::rk4, "rk4"}, {Solver::rk4_38, "rk4_38"}}};
+}
 Solver parse_solver(const std::string& name, const std::string& field);
 const char* solver_name(Solver s);
 

@@ -19,12 +19,9 @@
 
 namespace ndrl::nn {
 
-Precision parse_precision(const std::string& name, const std::string& field) {
-  require_one_of(field, name, {"f32", "bf16"});
-  return name == "bf16" ? Precision::bf16 : Precision::f32;
-}
+Precision parse_precision(const std::string& name, const std::string& field) { return parse_enum<Precision>(field, name); }
 
-const char* precision_name(Precision p) { return p == Precision::bf16 ? "bf16" : "f32"; }
+const char* precision_name(Precision p) { return enum_name(p); }
 
 bool fused_inference_enabled() {
   static const bool enabled = [] {

@@ -12,6 +12,7 @@
 #include <ATen/core/Tensor.h>
 
 #include <cstdint>
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +22,9 @@
 namespace ndrl::nn {
 
 enum class Precision { f32, bf16 };
+inline constexpr std::array<std::pair<Precision, const char*>, 2> enum_names(Precision) {
+  return {{{Precision::f32, "f32"}, {Precision::bf16, "bf16"}}};
+}
 // "f32" or "bf16"; anything else is a BadInput naming `field`.
 Precision parse_precision(const std::string& name, const std::string& field);
 const char* precision_name(Precision p);

@@ -9,25 +9,9 @@
 
 namespace ndrl::nn {
 
-Activation parse_activation(const std::string& name, const std::string& field) {
-  require_one_of(field, name, {"none", "relu", "leaky_relu", "tanh", "silu"});
-  if (name == "relu") return Activation::relu;
-  if (name == "leaky_relu") return Activation::leaky_relu;
-  if (name == "tanh") return Activation::tanh;
-  if (name == "silu") return Activation::silu;
-  return Activation::none;
-}
+Activation parse_activation(const std::string& name, const std::string& field) { return parse_enum<Activation>(field, name); }
 
-const char* activation_name(Activation a) {
-  switch (a) {
-    case Activation::none: return "none";
-    case Activation::relu: return "relu";
-    case Activation::leaky_relu: return "leaky_relu";
-    case Activation::tanh: return "tanh";
-    case Activation::silu: return "silu";
-  }
-  return "?";
-}
+const char* activation_name(Activation a) { return enum_name(a); }
 
 MlpSpec MlpSpec::uniform(int in, int out, int width, int n_hidden, Activation act, Activation out_act) {
   MlpSpec s;

@@ -7,6 +7,7 @@
 #include <torch/nn/modules/normalization.h>
 #include <torch/nn/pimpl.h>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,7 +17,14 @@ namespace ndrl::nn {
 class FusedMlp;
 
 enum class Activation { none, relu, leaky_relu, tanh, silu };
-// "none", "relu", "leaky_relu" (slope 0.2, the paper's), "tanh", "silu" (= swish).
+// leaky_relu has slope 0.2 (the paper's); silu is swish.
+inline constexpr std::array<std::pair<Activation, const char*>, 5> enum_names(Activation) {
+  return {{{Activation::none, "none"},
+           {Activation::relu, "relu"},
+           {Activation::leaky_relu, "leaky_relu"},
+           {Activation::tanh, "tanh"},
+           {Activation::silu, "silu"}}};
+}
 Activation parse_activation(const std::string& name, const std::string& field);
 const char* activation_name(Activation a);
 

@@ -64,10 +64,10 @@ FitModelConfig cartpole_defaults() {
   c.ode_fit.early_stopping = false;
   c.sde.width = 32;
   c.sde.n_hidden = 2;
-  c.sde.activation = "leaky_relu";
+  c.sde.activation = nn::Activation::leaky_relu;
   c.sde.clip = false;
   c.critic.hidden.assign(5, 100);
-  c.critic.activation = "leaky_relu";
+  c.critic.activation = nn::Activation::leaky_relu;
   c.critic.layer_norm = false;
   c.critic.tanh_output = true;
   c.critic.include_actions = true;
