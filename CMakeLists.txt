@@ -12,6 +12,7 @@ endif()
 option(NDRL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NDRL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(NDRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(NDRL_BUILD_PYTHON "Build the Python extension `ndrl` (needs pybind11-dev and Debian's python3-torch)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -44,8 +45,48 @@ find_library(DNNL_LIBRARY dnnl REQUIRED)
 
 set(NDRL_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 
+# The commit every run directory records (provenance.csv); "-dirty" when the tree had changes.
+execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} describe --always --dirty --abbrev=12
+                OUTPUT_VARIABLE NDRL_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_rc)
+if(NOT git_rc EQUAL 0 OR NDRL_GIT_COMMIT STREQUAL "")
+  set(NDRL_GIT_COMMIT "unknown")
+endif()
+
+# The Python extension: Debian's /usr/bin/python3 (another python3 may come first on PATH), its
+# torch (python3-torch, the same LibTorch as libtorch-dev) and pybind11. The static libraries
+# it links are then built position-independent.
+set(NDRL_PYTHON OFF)
+if(NDRL_BUILD_PYTHON)
+  if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "import os, torch; print(os.path.dirname(torch.__file__))"
+                    OUTPUT_VARIABLE NDRL_TORCH_PYTHON_DIR OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(NDRL_TORCH_PYTHON_DIR)
+      find_library(NDRL_TORCH_PYTHON_LIBRARY torch_python PATHS ${NDRL_TORCH_PYTHON_DIR}/lib NO_DEFAULT_PATH)
+    endif()
+  endif()
+  if(NDRL_TORCH_PYTHON_LIBRARY)
+    set(NDRL_PYTHON ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    set(NDRL_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python)
+    # Debian's python3 searches <prefix>/lib/python3.X/dist-packages for the default prefix /usr/local.
+    set(NDRL_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+        CACHE STRING "Where `cmake --install` puts the ndrl Python package, under the prefix")
+    message(STATUS "Python extension: on (${Python3_EXECUTABLE}, torch in ${NDRL_TORCH_PYTHON_DIR})")
+  else()
+    message(STATUS "Python extension: off (needs /usr/bin/python3 with python3-torch, python3-dev and pybind11-dev)")
+  endif()
+endif()
+
 add_subdirectory(src)
 add_subdirectory(apps)
+if(NDRL_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # Shipped data (MJCF models, figure scripts, the experiment configs) copied next to the build's
 # binaries.

@@ -15,7 +15,7 @@ add_library(ndrl_core STATIC
   ndrl/core/rng.cpp
   ndrl/core/stats.cpp
   ndrl/core/run_dir.cpp)
-target_include_directories(ndrl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(ndrl_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(ndrl_core PUBLIC yaml-cpp spdlog::spdlog fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(ndrl_core PRIVATE ${NDRL_WARNINGS})
 
@@ -48,3 +48,19 @@ target_link_libraries(ndrl_torch PUBLIC ndrl_envs ${TORCH_LIBRARIES} ${DNNL_LIBR
 target_include_directories(ndrl_torch PRIVATE ${DNNL_INCLUDE_DIR})
 target_compile_options(ndrl_torch PRIVATE ${NDRL_WARNINGS})
 target_precompile_headers(ndrl_torch PRIVATE <torch/torch.h>)
+
+# The C++ package (`cmake --install`): the libraries, their headers under include/ndrl and a CMake
+# package config; a project links them with find_package(ndrl) and ndrl::ndrl.
+add_library(ndrl_all INTERFACE)
+target_link_libraries(ndrl_all INTERFACE ndrl_torch ndrl_sweep)
+set_target_properties(ndrl_all PROPERTIES EXPORT_NAME ndrl)
+install(TARGETS ndrl_core ndrl_envs ndrl_sweep ndrl_torch ndrl_all EXPORT ndrlTargets ARCHIVE DESTINATION lib
+        INCLUDES DESTINATION include)
+install(DIRECTORY ndrl DESTINATION include FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT ndrlTargets NAMESPACE ndrl:: DESTINATION lib/cmake/ndrl)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/ndrlConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ndrlConfig.cmake
+                              INSTALL_DESTINATION lib/cmake/ndrl)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ndrlConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ndrlConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ndrlConfigVersion.cmake
+        DESTINATION lib/cmake/ndrl)

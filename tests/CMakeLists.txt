@@ -83,3 +83,21 @@ set_tests_properties(plot.adaptation_claims PROPERTIES LABELS "plot")
 add_test(NAME plot.sweep_panels
          COMMAND ${NDRL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot/sweep_panels_test.py ${CMAKE_SOURCE_DIR}/tools/plot)
 set_tests_properties(plot.sweep_panels PROPERTIES LABELS "plot")
+
+# The Python API (python/ndrl), with pytest through Debian's python3, against the CLI and the
+# C++ planner (ndrl_plan_reference).
+if(NDRL_PYTHON)
+  add_executable(ndrl_plan_reference python/plan_reference.cpp)
+  target_link_libraries(ndrl_plan_reference PRIVATE ndrl_torch)
+  target_precompile_headers(ndrl_plan_reference REUSE_FROM ndrl_torch)
+  add_dependencies(ndrl_plan_reference ndrl_data _ndrl)
+  add_test(NAME python.api COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.api PROPERTIES LABELS "python" ENVIRONMENT
+    "PYTHONPATH=${NDRL_PYTHON_BUILD_DIR};NDRL_BIN=$<TARGET_FILE:ndrl>;NDRL_PLAN_REFERENCE=$<TARGET_FILE:ndrl_plan_reference>")
+  add_test(NAME python.example
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/examples/python/sde_in_the_loop.py --small --out ${CMAKE_CURRENT_BINARY_DIR}/example)
+  set_tests_properties(python.example PROPERTIES LABELS "python" ENVIRONMENT "PYTHONPATH=${NDRL_PYTHON_BUILD_DIR};MPLBACKEND=Agg")
+endif()
+# The C++ package: install into a temporary prefix, then build and run a project that links it.
+add_test(NAME package.consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(package.consumer PROPERTIES LABELS "package")

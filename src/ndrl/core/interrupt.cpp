@@ -91,4 +91,15 @@ AtomicWriteGuard::~AtomicWriteGuard() {
     if (const int sig = g_pending.load()) exit_interrupted(sig);
 }
 
+namespace {
+std::atomic<void (*)()> g_interruption_hook{nullptr};
+}  // namespace
+
+InterruptionHook::InterruptionHook(void (*hook)()) : previous_(g_interruption_hook.exchange(hook)) {}
+InterruptionHook::~InterruptionHook() { g_interruption_hook.store(previous_); }
+
+void interruption_point() {
+  if (auto* hook = g_interruption_hook.load(std::memory_order_relaxed)) hook();
+}
+
 }  // namespace ndrl

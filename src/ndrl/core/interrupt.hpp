@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "ndrl/core/error.hpp"
+
 namespace ndrl {
 
 // Installs the handlers for SIGINT and SIGTERM (main() only). A signal ignored when the process
@@ -32,5 +34,25 @@ class AtomicWriteGuard {
   AtomicWriteGuard(const AtomicWriteGuard&) = delete;
   AtomicWriteGuard& operator=(const AtomicWriteGuard&) = delete;
 };
+
+// For embedders (the Python module), whose process keeps its own signal handlers: while an
+// InterruptionHook lives, every safe point of the core (interruption_point(), called where a
+// run logs a metric: each epoch, episode or fit step) calls `hook`, which throws Interrupted
+// to end the call. A run ended so resumes as after a kill. Hooks nest; the innermost is called.
+class Interrupted : public Error {
+ public:
+  explicit Interrupted(const std::string& message) : Error(ExitCode::failure, message) {}
+};
+class InterruptionHook {
+ public:
+  explicit InterruptionHook(void (*hook)());
+  ~InterruptionHook();
+  InterruptionHook(const InterruptionHook&) = delete;
+  InterruptionHook& operator=(const InterruptionHook&) = delete;
+
+ private:
+  void (*previous_)();
+};
+void interruption_point();
 
 }  // namespace ndrl

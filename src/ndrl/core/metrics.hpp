@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "ndrl/core/interrupt.hpp"
+
 namespace ndrl {
 
 class MetricsLog {
@@ -15,8 +17,10 @@ class MetricsLog {
     std::string phase, metric;
     double value;
   };
+  // Also a safe point for an embedder's interrupt (core/interrupt.hpp), after the row is in.
   void add(std::int64_t step, const std::string& phase, const std::string& metric, double value) {
     rows_.push_back({step, phase, metric, value});
+    interruption_point();
   }
   const std::vector<Row>& rows() const { return rows_; }
   std::size_t size() const { return rows_.size(); }

@@ -70,6 +70,10 @@ void require_cartpole_env(const train::FitModelConfig& fit, const std::string& e
           ("must be a CartPole env (" + experiment + "; see `ndrl envs`)").c_str());
 }
 
+std::filesystem::path default_fit_model_dir(const train::FitModelConfig& c) {
+  return std::filesystem::path("runs") / ("fit-" + std::string(enum_name(c.model)) + "-" + c.env + "-" + std::to_string(c.seed));
+}
+
 void run_fit_model(const train::FitModelConfig& c, const std::filesystem::path& out) {
   c.validate();
   const RunDir dir = RunDir::open(out, resolved_yaml_text(c), config_reresolver("fit-model"));

@@ -43,6 +43,8 @@ train::FitModelConfig resolve_fit_model_config(const YAML::Node& overrides);
 
 // Trains into `run_dir` (config.yaml, metrics.csv, log.txt, checkpoints/model.pt).
 void run_fit_model(const train::FitModelConfig& config, const std::filesystem::path& run_dir);
+// Where `ndrl fit-model` puts a run without --out: runs/fit-<model>-<env>-<seed>.
+std::filesystem::path default_fit_model_dir(const train::FitModelConfig& config);
 
 struct SampleOptions {
   int episodes = 10;
