@@ -71,7 +71,10 @@ if(NDRL_BUILD_PYTHON)
   endif()
   if(NDRL_TORCH_PYTHON_LIBRARY)
     set(NDRL_PYTHON ON)
-    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    # Every unit position-independent (-fPIC, not CMake's -fPIC for libraries and -fPIE for
+    # executables): the executables reuse ndrl_torch's precompiled torch header, which GCC only
+    # takes when both were compiled with the same setting.
+    add_compile_options(-fPIC)
     set(NDRL_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python)
     # Debian's python3 searches <prefix>/lib/python3.X/dist-packages for the default prefix /usr/local.
     set(NDRL_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
