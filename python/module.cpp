@@ -201,7 +201,7 @@ agents::SacConfig sac_config_for(const envs::EnvSpec& spec, const py::dict& over
 
 PYBIND11_MODULE(_ndrl, m) {
   m.doc() = "The C++ core of ndrl (use the `ndrl` package, which wraps it).";
-  init_logging("warn");  // the CLI's default is info; a library stays quiet unless asked
+  init_logging("info");  // as the CLI: runs and fits say what they do on stderr (set_log_level)
 
   // BadInput -> ValueError, Interrupted -> KeyboardInterrupt, every other ndrl::Error ->
   // RuntimeError (pybind11 maps other std::exceptions itself).

@@ -62,7 +62,8 @@ __all__ = ["Box", "Env", "derive_seed", "EnvSpec", "Model", "ModelState", "MpcPl
 
 
 def set_log_level(level):
-    """The core's log level on stderr: trace, debug, info, warn (the default), error or off."""
+    """The core's log level on stderr: trace, debug, info (the default, as the CLI's), warn,
+    error or off."""
     _ndrl.set_log_level(level)
 
 
