@@ -1,5 +1,5 @@
-epochs_done: 10
-state: state-10.pt
-models: models-10.pt
+epochs_done: 15
+state: state-15.pt
+models: models-15.pt
 model_pool: false
 phase: running
