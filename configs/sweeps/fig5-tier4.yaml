@@ -1,0 +1,26 @@
+# Fig. 5 at 100k steps, tier 4 (issue 25): MBPO on stochastic hopper (fluid density 1, spec D1)
+# and walker2d, and L-ODE on stochastic hopper, seeds 0-1, 20 epochs of 5,000 counted env steps;
+# everything else at the paper's values. With tier 1 these give hopper its full Fig. 5 panel (the
+# L-SDE vs L-ODE comparison, spec §14 item 2, and MBPO against the SDE planners, item 5) and
+# walker2d its MBPO. Cells run in the order listed (each over seeds 0-1): hopper MBPO, walker2d
+# MBPO, hopper L-ODE.
+#
+# MBPO's rollout horizon: walker2d keeps horizon 1, as in the paper (Table 3) and the config.
+# Hopper takes the paper's capped linear schedule (Table 3: h(i) = min(max(1 + 0.175 (i - 20), 1),
+# 15) over 100 epochs, i.e. mbpo.horizon_min_epoch 20, horizon_max_epoch 100, max_horizon 15;
+# spec §9.2). Taken literally, 20 epochs would never leave horizon 1, so the schedule is scaled in
+# time by 20/100 and kept in height: horizon_min_epoch 4, horizon_max_epoch 20, max_horizon 15,
+# i.e. h(i) = int(min(max(1 + 0.875 (i - 4), 1), 15)): 1 in epochs 0-5, then 2, 3, 4, 5, 6, 7, 8,
+# 8, 9, 10, 11, 12, 13, 14 in epochs 6-19. Like the paper's, it starts growing after a fifth of
+# the run and ends at 14 (the paper's int(14.825) at epoch 99). At horizon 14 the model pool
+# holds up to 14 x 2,000,000 transitions (about 3 GB of float32 for hopper, twice that while it
+# is resized), hence mem 8G per cell.
+#   ndrl sweep configs/sweeps/fig5-tier4.yaml --out results/sweeps/fig5-tier4 --jobs 2
+overrides: {epochs: 20}
+grid:
+  seed: [0, 1]
+cells:
+  - {config: configs/mujoco/hopper/mbpo.yaml, env.fluid_density: 1, mbpo: {horizon_min_epoch: 4, horizon_max_epoch: 20, max_horizon: 15}}
+  - {config: configs/mujoco/walker2d/mbpo.yaml}
+  - {config: configs/mujoco/hopper/lode.yaml, env.fluid_density: 1}
+resources: {cpus: 1, mem: 8G, time: "24:00:00", max_parallel: 8}
