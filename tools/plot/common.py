@@ -51,10 +51,15 @@ class Claims:
         self.runs = runs
         self.rows = []
 
-    def check(self, claim, holds, measured):
-        """holds: True, False, or None when the runs cannot decide it."""
-        verdict = {True: "holds", False: "does not hold", None: "undecided"}[holds]
+    def check(self, claim, holds, measured, undecided="undecided"):
+        """holds: True, False, or None when the runs cannot decide it (the verdict is then
+        `undecided`, e.g. "undecided at 100k" for a claim about a budget the runs did not reach)."""
+        verdict = {True: "holds", False: "does not hold", None: undecided}[holds]
         self.rows.append((claim, verdict, measured))
+
+    def not_measured(self, claim, missing):
+        """A claim whose runs are missing; `missing` names them."""
+        self.rows.append((claim, "not measured", missing))
 
     def write(self, out_dir):
         lines = [f"{self.title}: {len(self.runs)} run(s): " + " ".join(self.runs), ""]
