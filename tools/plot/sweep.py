@@ -68,7 +68,8 @@ def draw_curves(rows, out_dir):
             ax.set_title(panel)
             ax.set_ylabel(figure)
             ax.legend(fontsize=7)
-        fig.suptitle(f"{figure}: mean +- std across seeds", fontsize=9)
+        fig.tight_layout()
+        fig.suptitle(f"{figure}: mean +- std across seeds", fontsize=9, y=1.03)  # above the panel titles
         save(fig, out_dir, "curve_" + figure.replace("/", "_"))
 
 
