@@ -74,6 +74,11 @@ endif()
 add_test(NAME e2e.bad_inputs
          COMMAND ${NDRL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/bad_inputs_test.py $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
 set_tests_properties(e2e.bad_inputs PROPERTIES LABELS "e2e")
+# `ndrl plot` over a hand-made Fig. 5 sweep (finished, running and pending cells) and over plain
+# run directories: the spec §14 claim verdicts and the table of final returns, worked out by hand.
+add_test(NAME e2e.fig5_claims
+         COMMAND ${NDRL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/fig5_claims_test.py $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
+set_tests_properties(e2e.fig5_claims PROPERTIES LABELS "e2e")
 
 # The claim verdicts of the figure scripts, on hand-made curves (Debian's python3, which has
 # numpy and matplotlib, as `ndrl plot` uses).
