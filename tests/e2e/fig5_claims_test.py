@@ -35,7 +35,7 @@ CURVES = {
     ("swimmer", "sde"): {0: [10, 12, 14, 16], 1: [10, 12, 14, 16]},
     ("swimmer", "lsde"): {0: [10, 20, 30, 40], 1: [30, 40, 50, 60]},
     ("swimmer", "lode"): {0: [20, 30, 40, 50], 1: [22, 32, 42, 52]},
-    ("swimmer", "ode"): {0: [], 1: []},  # pending
+    ("swimmer", "ode"): {0: None, 1: []},  # seed 0 just started (no evaluation yet), seed 1 pending
     ("walker2d", "sac"): {0: [100, 200, 300, 400], 1: [100, 200, 300, 400]},
     ("walker2d", "lsde"): {0: [100, 300, 400, 500], 1: [100, 300, 400, 540]},
     ("walker2d", "mbpo"): {0: [100, 200, 300, 490], 1: [100, 200, 300, 510]},
@@ -76,7 +76,8 @@ EXPECTED = {
         "holds", ["SAC's final return 90", "N-SDE never", "L-ODE never", "L-SDE never"]),
     # L-SDE 25 and 45 per seed, L-ODE 35 and 37: -1 +- 10
     "swimmer: L-SDE learns faster than L-ODE": ("undecided (within noise)", ["difference -1 +- 10"]),
-    "swimmer: N-SDE learns faster than N-ODE": ("not measured", ["no finished N-ODE run on swimmer (seeds 0, 1 pending)"]),
+    "swimmer: N-SDE learns faster than N-ODE": (
+        "not measured", ["no finished N-ODE run on swimmer (seed 0 running; seed 1 pending)"]),
     "swimmer: MBPO ends below the SDE planners": ("not measured", ["no MBPO run on swimmer"]),
     "hopper no-pos: L-SDE is the best-performing method": ("holds", ["final return L-SDE 810, SAC 400, N-SDE 250, MBPO 45"]),
     "hopper no-pos: MBPO ends below the SDE planners": ("holds", ["MBPO 45 vs N-SDE 250", "MBPO 45 vs L-SDE 810"]),
@@ -140,6 +141,9 @@ def make_sweep(tmp):
                 fail(f"sweep.csv row {row} is not {folder}/{method} seed {seed}")
             if curve:
                 make_run(os.path.join(sweep, row["dir"]), folder, method, seed, curve)
+            elif curve is None:  # started: config.yaml and sweep-status, no eval.csv yet
+                make_run(os.path.join(sweep, row["dir"]), folder, method, seed, [])
+                os.remove(os.path.join(sweep, row["dir"], "eval.csv"))
     return sweep, index
 
 
@@ -171,6 +175,10 @@ def make_run(path, folder, method, seed, curve):
     state = "done" if len(curve) == len(STEPS) else "running"
     write(os.path.join(path, "sweep-status"), f"state: {state}\nexit_code: 0\nsignal: 0\nhost: fixture\npid: 0\n"
           "attempt: 1\nstarted_unix: 0\nfinished_unix: 0\nslurm_job: \"\"\n")
+
+
+def verdicts(figures):
+    return {r["claim"]: r["verdict"] for r in csv.DictReader(open(os.path.join(figures, "claims.csv")))}
 
 
 def check_claims(figures):
@@ -242,6 +250,17 @@ def main():
             sac = [r for g, r in summary.items() if g.startswith("config=hopper/sac") and r["metric"] == "final_return"]
             if len(sac) != 1 or abs(float(sac[0]["mean"]) - 400) > 1e-6 or sac[0]["n_seeds"] != "3":
                 fail(f"summary.csv: hopper SAC final_return {sac}")
+            # Every cell directory of the sweep given as run directories (as for several tiers
+            # at once: results/sweeps/fig5-tier*/cells/*), the running and just-started ones
+            # among them: the same verdicts.
+            cells = sorted(os.path.join(sweep, "cells", d) for d in os.listdir(os.path.join(sweep, "cells")))
+            plot = run("plot", *cells, "--out", os.path.join(tmp, "cells-figures"), cwd=tmp)
+            if plot.returncode != 0:
+                fail(f"ndrl plot CELL_DIRS: exit {plot.returncode}: {plot.stderr}")
+            elif verdicts(os.path.join(tmp, "cells-figures")) != verdicts(figures):
+                fail("ndrl plot CELL_DIRS: verdicts differ from ndrl plot SWEEP")
+            else:
+                print(f"ok: {len(cells)} cell directories give the sweep's verdicts")
         # Plain run directories (no sweep around them), one of them unfinished: its (setting,
         # method) is measured on the finished seed and says why the other is left out.
         plain = os.path.join(tmp, "plain")

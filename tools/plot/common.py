@@ -10,19 +10,28 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def parse_args(description, needs):
+def parse_args(description, needs, may_lack=None):
     """The run directories and --out; `needs` are the result files the script reads from every
     run. A run without one of them (not finished yet) is bad input: one line on stderr and exit
-    status 2 (which `ndrl plot` passes on), before the figure directory is made."""
+    status 2 (which `ndrl plot` passes on), before the figure directory is made. A run for which
+    `may_lack(run)` is true (e.g. a sweep cell, which the script reports as missing) is dropped
+    from args.run_dirs instead; args.given keeps every run given."""
     parser = argparse.ArgumentParser(description=description)
     parser.add_argument("run_dirs", nargs="+", help="run directories of one experiment")
     parser.add_argument("--out", help="figure directory (default <first run dir>/figures)")
     args = parser.parse_args()
+    args.given, kept = list(args.run_dirs), []
     for run in args.run_dirs:
-        for name in needs:
-            if not os.path.isfile(os.path.join(run, name)):
-                print(f"ndrl: plot: '{run}' has no {name} yet (the run has not finished)", file=sys.stderr)
-                sys.exit(2)
+        lacking = [name for name in needs if not os.path.isfile(os.path.join(run, name))]
+        if lacking and not (may_lack and may_lack(run)):
+            print(f"ndrl: plot: '{run}' has no {lacking[0]} yet (the run has not finished)", file=sys.stderr)
+            sys.exit(2)
+        if not lacking:
+            kept.append(run)
+    if not kept:
+        print(f"ndrl: plot: none of the {len(args.run_dirs)} run(s) has {' and '.join(needs)} yet", file=sys.stderr)
+        sys.exit(2)
+    args.run_dirs = kept
     args.out = args.out or os.path.join(args.run_dirs[0], "figures")
     os.makedirs(args.out, exist_ok=True)
     return args

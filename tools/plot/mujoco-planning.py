@@ -18,8 +18,10 @@ Reads the given run directories (the seeds of one or more (env setting, method) 
 A run inside a sweep directory (<sweep>/cells/<cell>) brings its sweep's other cells along: a claim
 whose runs are missing says "not measured" and names them; one measured on part of the planned
 seeds says how many it used. A run that has not finished (fewer evaluations than epochs) is left
-out of the numbers wherever its (setting, method) has finished runs. Claims about asymptotic
-returns stay "undecided" below the paper's 500k env steps.
+out of the numbers wherever its (setting, method) has finished runs, and a sweep cell without
+eval.csv yet is only listed as missing, so `ndrl plot results/sweeps/fig5-tier*/cells/*` reports
+the tiers together. Claims about asymptotic returns stay "undecided" below the paper's 500k env
+steps.
 """
 from collections import defaultdict
 import math
@@ -316,7 +318,9 @@ class Group:
         return text
 
 
-def build_groups(run_dirs):
+def build_groups(run_dirs, all_dirs=None):
+    """(setting, method) -> Group of the runs; `all_dirs` (default run_dirs) may add sweep cells
+    without results yet, whose sweeps count too."""
     runs = [Run(d) for d in run_dirs]
     groups = defaultdict(Group)
     given = defaultdict(list)
@@ -337,7 +341,7 @@ def build_groups(run_dirs):
                                 for r in rs if finished and not r.complete]
     used = {(r.setting, r.method, str(r.seed)) for g in groups.values() for r in g.runs}
     seen = set()
-    sweeps = sorted({s for s in (sweep_dir_of(d) for d in run_dirs) if s})
+    sweeps = sorted({s for s in (sweep_dir_of(d) for d in (all_dirs or run_dirs)) if s})
     for sweep in sweeps:
         for setting, method, seed, why, cell in planned_cells(sweep):
             if (setting, method, seed) in used or (setting, method, seed) in seen:
@@ -866,8 +870,9 @@ def aggregate_settings(sweeps):
 
 
 def main():
-    args = parse_args(__doc__, needs=("eval.csv",))
-    _, groups, sweeps = build_groups(args.run_dirs)
+    # A sweep cell without eval.csv yet (just started) is left to the sweep's list of what is missing.
+    args = parse_args(__doc__, needs=("eval.csv",), may_lack=lambda run: sweep_dir_of(run) is not None)
+    _, groups, sweeps = build_groups(args.run_dirs, args.given)
     draw_learning_curves(groups, args.out)
     draw_predictions(groups, args.out)
     resamples, confidence = aggregate_settings(sweeps)
