@@ -1,5 +1,5 @@
-epochs_done: 15
-state: state-15.pt
-models: models-15.pt
+epochs_done: 20
+state: state-20.pt
+models: models-20.pt
 model_pool: false
-phase: running
+phase: done
