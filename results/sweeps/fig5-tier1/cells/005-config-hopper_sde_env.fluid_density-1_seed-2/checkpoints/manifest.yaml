@@ -1,5 +1,5 @@
-epochs_done: 2
-state: state-2.pt
-models: models-2.pt
+epochs_done: 3
+state: state-3.pt
+models: models-3.pt
 model_pool: false
 phase: running
