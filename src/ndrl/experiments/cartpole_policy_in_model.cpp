@@ -21,10 +21,9 @@ namespace ndrl::experiments {
 void CartpolePolicyInModelConfig::validate() const {
   require_cartpole_env(fit, "cartpole-policy-in-model, Fig. 3c");
   fit.validate();
-  require(fit.model == "sde", "model", fit.model, "must be sde (the N-ODE is trained first, then the N-SDE on it)");
+  require(fit.model == train::ModelKind::sde, "model", enum_name(fit.model),
+          "must be sde (the N-ODE is trained first, then the N-SDE on it)");
   require(!policies.empty(), "policies", "[]", "must name at least one of oracle, ode, sde, ens");
-  for (const auto& p : policies) require_one_of("policies", p, {"oracle", "ode", "sde", "ens"});
-  require_one_of("ensemble_sampling", ensemble_sampling, {"gaussian", "mean"});
   sac.validate("sac");
   loop.validate("loop");
 }
@@ -34,7 +33,7 @@ CartpolePolicyInModelConfig resolve_cartpole_policy_in_model_config(const YAML::
   CartpolePolicyInModelConfig config;
   const auto keys = read_env_keys(yaml, "stoch-cartpole");
   config.fit = train::fit_model_defaults(keys.env, keys.env_options);
-  config.fit.model = "sde";
+  config.fit.model = train::ModelKind::sde;
   ConfigReader::read(yaml, "", config);
   config.loop.seed = config.fit.seed;  // one seed for the whole run
   config.validate();
@@ -51,20 +50,25 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
   auto env = envs::make_env(c.fit.env, c.fit.env_options, c.fit.seed);
   const auto& spec = env->spec();
 
-  MetricsLog metrics;  // each finished fit and policy saves it, and a rerun takes it from there
-  const std::filesystem::path model_dir = c.models_from.empty() ? dir.checkpoints() : std::filesystem::path(c.models_from) / "checkpoints";
+  // The run's steps (nn/resume.hpp): the models (or another run's, reused) and one SAC policy
+  // each, saved with the metrics so far when done.
+  MetricsLog metrics;
+  const nn::ResumeDir steps(dir.checkpoints());
+  const nn::ResumeDir model_steps(c.models_from.empty() ? dir.checkpoints()
+                                                        : std::filesystem::path(c.models_from) / "checkpoints");
 
   std::unique_ptr<train::FittedModels> models, ensemble;
-  for (const auto& p : c.policies) {
-    if ((p == "ode" || p == "sde") && !models) {
+  for (const PolicyEnv p : c.policies) {
+    if ((p == PolicyEnv::ode || p == PolicyEnv::sde) && !models) {
       models = std::make_unique<train::FittedModels>(c.fit, spec);
-      train::fit_or_load(*models, *env, model_dir / "models.pt", metrics, dir.file("metrics.csv"), !c.models_from.empty());
+      train::fit_or_load(*models, *env, model_steps, "models", metrics, dir.file("metrics.csv"), !c.models_from.empty());
     }
-    if (p == "ens" && !ensemble) {
+    if (p == PolicyEnv::ens && !ensemble) {
       train::FitModelConfig ens_config = c.fit;
-      ens_config.model = "ens";
+      ens_config.model = train::ModelKind::ens;
       ensemble = std::make_unique<train::FittedModels>(ens_config, spec);
-      train::fit_or_load(*ensemble, *env, model_dir / "ensemble.pt", metrics, dir.file("metrics.csv"), !c.models_from.empty());
+      train::fit_or_load(*ensemble, *env, model_steps, "ensemble", metrics, dir.file("metrics.csv"),
+                         !c.models_from.empty());
     }
   }
 
@@ -72,25 +76,37 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
   std::string returns_csv = "policy,episode,return,length,seed\n";
   std::string summary_csv = "policy,mean_return,std_return,episodes,env_steps,updates\n";
   for (std::size_t i = 0; i < c.policies.size(); ++i) {
-    const std::string& policy = c.policies[i];
-    const auto agent_file = dir.checkpoints() / ("sac-" + policy + ".pt");
-    const auto result_file = dir.checkpoints() / ("returns-" + policy + ".csv");
-    if (std::filesystem::exists(agent_file) && std::filesystem::exists(result_file)) {
-      log->info("policy {}: reusing the finished result in {}", policy, result_file.string());
-      train::restore_step_metrics(agent_file, metrics, dir.file("metrics.csv"));
+    const PolicyEnv kind = c.policies[i];
+    const std::string policy = enum_name(kind);
+    // The step holds the agent and its final evaluation's rows; builds before this one kept the
+    // rows beside it, in returns-<policy>.csv, written after the agent.
+    const std::string step = "sac-" + policy;
+    const auto older_rows = dir.checkpoints() / ("returns-" + policy + ".csv");
+    std::string rows;
+    if (steps.done(step)) {
+      nn::Checkpoint result;
+      result.add_optional("returns", rows);
+      steps.restore(step, result);
+      if (rows.empty() && std::filesystem::exists(older_rows)) rows = read_file(older_rows);
+    }
+    if (!rows.empty()) {
+      log->info("policy {}: reusing the finished result in {}", policy, steps.file(step).string());
+      nn::Checkpoint none;
+      steps.restore(step, none, &metrics, dir.file("metrics.csv"));
     } else {
       const Activity training("SAC policy " + policy);
       const std::uint64_t policy_seed = Rng::derive(seed, "policy." + policy).next_u64();
       std::unique_ptr<envs::Env> train_env;
       auto real_for_resets = envs::make_env(c.fit.env, c.fit.env_options, policy_seed);
-      if (policy == "oracle") {
+      if (kind == PolicyEnv::oracle) {
         train_env = std::move(real_for_resets);
       } else {
         std::shared_ptr<dynamics::TransitionModel> model =
-            policy == "ode" ? std::static_pointer_cast<dynamics::TransitionModel>(models->ode)
-            : policy == "sde" ? std::static_pointer_cast<dynamics::TransitionModel>(models->sde)
-                              : std::static_pointer_cast<dynamics::TransitionModel>(ensemble->ens);
-        const bool sample = policy == "sde" || (policy == "ens" && c.ensemble_sampling == "gaussian");
+            kind == PolicyEnv::ode   ? std::static_pointer_cast<dynamics::TransitionModel>(models->ode)
+            : kind == PolicyEnv::sde ? std::static_pointer_cast<dynamics::TransitionModel>(models->sde)
+                                     : std::static_pointer_cast<dynamics::TransitionModel>(ensemble->ens);
+        const bool sample =
+            kind == PolicyEnv::sde || (kind == PolicyEnv::ens && c.ensemble_sampling == EnsembleStep::gaussian);
         train_env = std::make_unique<dynamics::LearnedEnv>(std::move(real_for_resets), model, envs::TaskOptions{},
                                                            sample, policy_seed);
       }
@@ -102,20 +118,19 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
       log->info("policy {}: SAC in {} (up to {} episodes)", policy, train_env->spec().name, loop.n_episodes + 1);
       const auto result = agents::train_sac_cartpole(agent, *train_env, *eval_env, loop, &policy_metrics);
       for (const auto& row : policy_metrics.rows()) metrics.add(row.step, "sac-" + policy + "." + row.phase, row.metric, row.value);
-      std::string rows;
       for (std::size_t e = 0; e < result.final_eval.returns.size(); ++e)
         rows += csv_row(policy, e, result.final_eval.returns[e], result.final_eval.lengths[e], seed);
       rows += csv_row("#summary", result.final_eval.mean_return, result.final_eval.std_return,
                       result.final_eval.returns.size(), result.env_steps, result.updates);
-      nn::Checkpoint step;
-      agent.add_to(step, "sac");  // as Sac::save, with the metrics
-      train::save_step(step, agent_file, metrics, dir.file("metrics.csv"));
-      write_file_atomic(result_file, rows);
+      nn::Checkpoint entries;
+      agent.add_to(entries, "sac");  // as Sac::save, with the returns and the metrics
+      entries.add("returns", rows);
+      steps.save(step, entries, metrics, dir.file("metrics.csv"));
       log->info("policy {}: {} training steps, real-env return {:.1f} +- {:.1f} over {} episodes", policy,
                 result.env_steps, result.final_eval.mean_return, result.final_eval.std_return,
                 result.final_eval.returns.size());
     }
-    std::istringstream in(read_file(result_file));
+    std::istringstream in(rows);
     std::string line;
     while (std::getline(in, line)) {
       if (line.rfind("#summary,", 0) == 0)

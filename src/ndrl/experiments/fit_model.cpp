@@ -25,7 +25,10 @@ namespace ndrl::experiments {
 
 namespace {
 
-std::filesystem::path model_checkpoint(const std::filesystem::path& run_dir) { return run_dir / "checkpoints" / "model.pt"; }
+// The run's one step (nn/resume.hpp): the trained model, with the metrics of its fit.
+constexpr const char* kModelStep = "model";
+nn::ResumeDir run_steps(const std::filesystem::path& run_dir) { return nn::ResumeDir(run_dir / "checkpoints"); }
+std::filesystem::path model_checkpoint(const std::filesystem::path& run_dir) { return run_steps(run_dir).file(kModelStep); }
 
 }  // namespace
 
@@ -63,7 +66,7 @@ train::FitModelConfig resolve_fit_model_config(const YAML::Node& overrides_in) {
 }
 
 void require_cartpole_env(const train::FitModelConfig& fit, const std::string& experiment) {
-  require(envs::make_env(fit.env, fit.env_options, 0)->spec().family == "cartpole", "env", fit.env,
+  require(envs::make_env(fit.env, fit.env_options, 0)->spec().family == envs::Family::cartpole, "env", fit.env,
           ("must be a CartPole env (" + experiment + "; see `ndrl envs`)").c_str());
 }
 
@@ -72,14 +75,14 @@ void run_fit_model(const train::FitModelConfig& c, const std::filesystem::path& 
   const RunDir dir = RunDir::open(out, resolved_yaml_text(c), config_reresolver("fit-model"));
   const Activity in_run(out.string());  // for the message of an interrupt
   log_to_file(dir.file("log.txt"));
-  logger()->info("fit-model: {} model on {} ({} protocol), seed {}, run directory {}", c.model, c.env, c.protocol,
+  logger()->info("fit-model: {} model on {} ({} protocol), seed {}, run directory {}", enum_name(c.model), c.env,
+                 enum_name(c.protocol),
                  c.seed, out.string());
   auto env = envs::make_env(c.env, c.env_options, c.seed);
   train::FittedModels models(c, env->spec());
   MetricsLog metrics;
-  models.fit(*env, metrics);
-  metrics.write(dir.file("metrics.csv"));
-  models.checkpoint().save(model_checkpoint(out));
+  // A rerun reuses the finished fit, or continues a killed one from its ".partial" save.
+  train::fit_or_load(models, *env, run_steps(out), kModelStep, metrics, dir.file("metrics.csv"));
   YAML::Node manifest(YAML::NodeType::Map);
   manifest["latest"] = "model.pt";
   manifest["kind"] = models.top->kind();
@@ -105,7 +108,7 @@ void run_sample(const std::filesystem::path& run_dir, const SampleOptions& optio
   require_fits_in_memory("episodes x horizon", std::to_string(options.episodes) + " x " + std::to_string(options.horizon),
                          static_cast<double>(options.episodes) * options.horizon * (spec.obs_dim + spec.act_dim + 3) * 2.0 * (12 + 8));
   train::FittedModels m(c, spec);
-  m.checkpoint().load(model_checkpoint(run_dir));
+  run_steps(run_dir).restore(kModelStep, m.checkpoint());
   const int horizon = replay.empty() ? options.horizon : std::min<int>(options.horizon, static_cast<int>(replay.size()) + 1);
   const int E = options.episodes, S = spec.obs_dim, A = spec.act_dim;
   Rng policy = Rng::derive(options.seed, "sample.policy");

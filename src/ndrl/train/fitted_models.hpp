@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -22,6 +23,7 @@
 #include "ndrl/dynamics/neural_sde.hpp"
 #include "ndrl/envs/env.hpp"
 #include "ndrl/nn/checkpoint.hpp"
+#include "ndrl/nn/resume.hpp"
 #include "ndrl/train/ensemble_fit.hpp"
 #include "ndrl/train/fit.hpp"
 #include "ndrl/train/wgan.hpp"
@@ -67,11 +69,29 @@ struct OptimConfig {
   void validate(const std::string& prefix) const;
 };
 
+// Which transition model a fit builds (the config key `model`).
+enum class ModelKind { ode, sde, lode, lsde, ens };
+inline constexpr std::array<std::pair<ModelKind, const char*>, 5> enum_names(ModelKind) {
+  return {{{ModelKind::ode, "ode"},
+           {ModelKind::sde, "sde"},
+           {ModelKind::lode, "lode"},
+           {ModelKind::lsde, "lsde"},
+           {ModelKind::ens, "ens"}}};
+}
+// The kinds trained as a WGAN (a drift first, then the diffusion against a critic).
+inline bool trained_as_gan(ModelKind k) { return k == ModelKind::sde || k == ModelKind::lsde; }
+
+// Whose data and schedule a fit follows (the config key `protocol`).
+enum class FitProtocol { cartpole, mujoco };
+inline constexpr std::array<std::pair<FitProtocol, const char*>, 2> enum_names(FitProtocol) {
+  return {{{FitProtocol::cartpole, "cartpole"}, {FitProtocol::mujoco, "mujoco"}}};
+}
+
 struct FitModelConfig {
   std::string env = "stoch-cartpole";
   YAML::Node env_options;  // the env's own keys (e.g. fluid_density), checked by the env
-  std::string model = "ode";  // ode | sde | lode | lsde | ens
-  std::string protocol = "cartpole";  // cartpole | mujoco: data and schedule of the paper's two experiments
+  ModelKind model = ModelKind::ode;
+  FitProtocol protocol = FitProtocol::cartpole;  // data and schedule of the paper's two experiments
   std::uint64_t seed = 0;
   int max_updates = 0;  // cap on every training phase's updates (0: the paper's budget)
   DataConfig data;
@@ -164,24 +184,12 @@ class FittedModels {
   std::int64_t model_epochs_ = 0, gan_iterations_ = 0;
 };
 
-// Metrics across kills. Each step of a run that logs metrics (a fit, a SAC policy) ends with
-// save_step: it rewrites the metrics file, then saves the checkpoint that marks the step done
-// with the whole log in it. A rerun takes the log from the last checkpoint it reuses
-// (restore_step_metrics), never from the file: a step killed between the two writes left its
-// rows in the file, and logs them again when it runs again.
-void save_step(nn::Checkpoint step, const std::filesystem::path& file, const MetricsLog& metrics,
-               const std::filesystem::path& metrics_file);
-// `metrics` becomes the log saved in checkpoint `file`; a checkpoint of an older build holds
-// none, and then it becomes the metrics file's rows, as those builds resumed.
-void restore_step_metrics(const std::filesystem::path& file, MetricsLog& metrics,
-                          const std::filesystem::path& metrics_file);
-
-// Loads `models` from `checkpoint` when the file exists (and takes the metrics log saved in it);
-// otherwise fits them on `env`, adds their training metrics to `metrics` and saves both
-// (save_step), so a rerun resumes after every finished fit. With another_run, the checkpoint
-// belongs to another run directory (models reused from it): a missing one is BadInput, and the
-// metrics, that run's, are not taken.
-void fit_or_load(FittedModels& models, envs::Env& env, const std::filesystem::path& checkpoint, MetricsLog& metrics,
-                 const std::filesystem::path& metrics_file, bool another_run = false);
+// Loads `models` from step `step` of `steps` when it is done (and takes the metrics log saved
+// in it); otherwise fits them on `env` (a killed fit continues from its ".partial" save), adds
+// their training metrics to `metrics` and saves the step with the log (nn/resume.hpp), so a
+// rerun resumes after every finished fit. With another_run, `steps` is another run's (models
+// reused from it): a missing step is BadInput, and the metrics, that run's, are not taken.
+void fit_or_load(FittedModels& models, envs::Env& env, const nn::ResumeDir& steps, const std::string& step,
+                 MetricsLog& metrics, const std::filesystem::path& metrics_file, bool another_run = false);
 
 }  // namespace ndrl::train
