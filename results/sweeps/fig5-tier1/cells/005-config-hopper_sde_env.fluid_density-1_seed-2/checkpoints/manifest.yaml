@@ -1,5 +1,5 @@
-epochs_done: 3
-state: state-3.pt
-models: models-3.pt
+epochs_done: 6
+state: state-6.pt
+models: models-6.pt
 model_pool: false
 phase: running
