@@ -13,7 +13,7 @@ import numpy as np
 from common import Claims, parse_args, plt, read_csv, save, wasserstein1
 
 NAMES = {"oracle": "model-free (oracle)", "ode": "in N-ODE", "sde": "in N-SDE", "ens": "in ensemble"}
-COLORS = {"oracle": "0.3", "ode": "tab:blue", "sde": "tab:orange", "ens": "tab:green"}
+COLORS = {"oracle": "black", "ode": "tab:blue", "sde": "tab:orange", "ens": "tab:green"}
 
 
 def main():
@@ -32,7 +32,8 @@ def main():
     fig, ax = plt.subplots(figsize=(6.5, 3.6))
     bins = np.linspace(0, 500, 26)
     for p in policies:
-        ax.hist(pooled[p], bins=bins, density=True, alpha=0.45, color=COLORS[p],
+        # Outlined steps (the real-env oracle in black, thicker): overlapping policies stay readable.
+        ax.hist(pooled[p], bins=bins, density=True, histtype="step", lw=2.0 if p == "oracle" else 1.3, color=COLORS[p],
                 label=f"{NAMES[p]} (mean {np.mean(pooled[p]):.0f})")
     ax.set_xlabel("return in the real stochastic CartPole")
     ax.set_ylabel("density")

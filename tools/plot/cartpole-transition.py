@@ -13,7 +13,7 @@ import numpy as np
 
 from common import Claims, parse_args, plt, read_csv, save
 
-COLORS = {"real": "0.3", "ode": "tab:blue", "sde": "tab:orange", "ens": "tab:green"}
+COLORS = {"real": "black", "ode": "tab:blue", "sde": "tab:orange", "ens": "tab:green"}
 
 
 def load_paths(run_dir):
@@ -47,7 +47,9 @@ def main():
             values = [paths[s][:, t, d] for s in ["real"] + models]
             bins = np.histogram_bin_edges(np.concatenate(values), bins=25)
             for s, v in zip(["real"] + models, values):
-                ax.hist(v, bins=bins, density=True, alpha=0.45, color=COLORS[s], label=s.upper() if s != "real" else "real")
+                # Outlined steps, the real marginal in black and thicker: overlaps stay readable.
+                ax.hist(v, bins=bins, density=True, histtype="step", lw=2.0 if s == "real" else 1.3, color=COLORS[s],
+                        label="real" if s == "real" else f"N-{s.upper()}" if s != "ens" else "ensemble")
             ax.set_title(f"T = {t + 1} ({100 * t / (T - 1):.0f}%)")
             ax.set_xlabel(f"{label} (standardised)")
         np.atleast_1d(axes)[0].set_ylabel("density")
