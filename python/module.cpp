@@ -40,7 +40,9 @@
 #include "ndrl/experiments/fit_model.hpp"
 #include "ndrl/experiments/registry.hpp"
 #include "ndrl/experiments/run_models.hpp"
+#include "ndrl/nn/checkpoint.hpp"
 #include "ndrl/nn/init.hpp"
+#include "ndrl/nn/normalizer.hpp"
 #include "plot.hpp"
 
 namespace py = pybind11;
@@ -397,6 +399,34 @@ PYBIND11_MODULE(_ndrl, m) {
             return a.q_min(obs, action);
           },
           py::arg("obs"), py::arg("action"));
+
+  // A MuJoCo run's agent acts on observations standardised by the run's running statistics,
+  // which its state-<epoch>.pt holds beside the agent: (obs_mean, obs_std) as the loop computes
+  // them, or None for a file without them (a CartPole policy).
+  m.def(
+      "run_obs_standardizer",
+      [](const std::filesystem::path& file, int act_dim) -> py::object {
+        at::Tensor mean, m2, count, counters;
+        nn::Checkpoint c;
+        c.add_optional("stats.mean", mean);
+        c.add_optional("stats.m2", m2);
+        c.add_optional("stats.count", count);  // format 2: a named counter
+        c.add_optional("counters", counters);  // format 1: the 5th positional counter
+        c.load(file);
+        if (!mean.defined() || !m2.defined()) return py::none();
+        const std::int64_t n = count.defined()      ? count.item<std::int64_t>()
+                               : counters.defined() ? counters.contiguous().data_ptr<std::int64_t>()[4]
+                                                    : 0;
+        const auto vec = [](const at::Tensor& t) {
+          const auto d = t.to(at::kDouble).contiguous();
+          return std::vector<double>(d.data_ptr<double>(), d.data_ptr<double>() + d.numel());
+        };
+        nn::RunningNormalizer stats(static_cast<int>(mean.numel()));
+        stats.restore(n, vec(mean), vec(m2));
+        const auto st = stats.snapshot(act_dim);
+        return py::make_tuple(st.obs_mean, st.obs_std);
+      },
+      py::arg("file"), py::arg("act_dim"));
 
   py::class_<agents::MpcPlanner>(m, "MpcPlanner", "MPC with actor samples and a critic terminal value (see ndrl.MpcPlanner).")
       .def(py::init([](const py::dict& config, const envs::EnvSpec& spec) {

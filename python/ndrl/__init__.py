@@ -256,30 +256,41 @@ def fit_model(env="stoch-cartpole", model="ode", out=None, seed=0, **overrides):
 class Sac:
     """A SAC agent for an env (its sizes and the paper's preset for the env's family, with
     keyword overrides of the `sac:` keys). Sac.load(path, env) reads a saved agent: a CartPole
-    policy (checkpoints/sac-<policy>.pt) or a MuJoCo run's state (checkpoints/state-<epoch>.pt)."""
+    policy (checkpoints/sac-<policy>.pt) or a MuJoCo run's state (checkpoints/state-<epoch>.pt).
+    A MuJoCo run's agent was trained on observations standardised by the run's running
+    statistics; loaded from its state file, it applies them itself (obs_mean, obs_std), so act,
+    sample and q_min take raw env observations in every case."""
 
     def __init__(self, env, seed=0, **config):
-        self._a = _ndrl.Sac(_spec_of(env), dict(config), int(seed))
+        self._spec = _spec_of(env)
+        self._a = _ndrl.Sac(self._spec, dict(config), int(seed))
+        self.obs_mean = self.obs_std = None
 
     @classmethod
     def load(cls, path, env, **config):
         agent = cls(env, 0, **config)
         agent._a.load(os.fspath(path))
+        stats = _ndrl.run_obs_standardizer(os.fspath(path), agent._spec.act_dim)
+        if stats is not None:
+            agent.obs_mean, agent.obs_std = stats
         return agent
+
+    def _obs(self, obs):
+        return obs if self.obs_mean is None else (obs - self.obs_mean) / self.obs_std
 
     def save(self, path):
         self._a.save(os.fspath(path))
 
     def act(self, obs, deterministic=True, generator=None, seed=None):
-        """Actions [B, A] for observations [B, S]: the policy's mean, or a sample."""
-        return self._a.act(obs, deterministic, generator, seed)
+        """Actions [B, A] for raw observations [B, S]: the policy's mean, or a sample."""
+        return self._a.act(self._obs(obs), deterministic, generator, seed)
 
     def sample(self, obs, generator=None, seed=None):
         """(action, log_prob, mean_action) of a reparameterised sample."""
-        return self._a.sample(obs, generator, seed)
+        return self._a.sample(self._obs(obs), generator, seed)
 
     def q_min(self, obs, action):
-        return self._a.q_min(obs, action)
+        return self._a.q_min(self._obs(obs), action)
 
 
 class MpcPlanner:
