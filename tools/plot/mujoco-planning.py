@@ -596,6 +596,17 @@ def undecided_at(steps):
     return f"undecided at {fmt_steps(steps[-1])}"
 
 
+
+def lsde_and_rivals(claims, s, name, claim):
+    """The methods run on setting `s` and their common evaluation steps, when L-SDE and at least
+    one other method were run there; otherwise records `claim` as not measured and gives None."""
+    others = [m for m in s.measured() if m != "lsde"]
+    if not s.has("lsde") or not others:
+        claims.not_measured(claim, s.lacking(["lsde"]) or f"no method beside L-SDE on {name}")
+        return None
+    methods = s.measured()
+    return methods, s.common(methods)
+
 def claims_of(groups, run_dirs):
     """The Claims of spec §14 on these groups (setting, method) -> Group."""
     claims = Claims("mujoco-planning (Fig. 5 and Appendix B)", run_dirs)
@@ -610,12 +621,10 @@ def claims_of(groups, run_dirs):
     for name in names:
         s = settings[name]
         claim = f"{name}: L-SDE gives the best asymptotic return (§14 item 1)"
-        others = [m for m in s.measured() if m != "lsde"]
-        if not s.has("lsde") or not others:
-            claims.not_measured(claim, s.lacking(["lsde"]) or f"no method beside L-SDE on {name}")
+        measured = lsde_and_rivals(claims, s, name, claim)
+        if measured is None:
             continue
-        methods = s.measured()
-        steps = s.common(methods)
+        methods, steps = measured
         final = {m: s.groups[m].per_seed(steps)[:, -1] for m in methods}
         ranking = ", ".join(f"{NAMES.get(m, m)} {final[m].mean():.0f} +- {final[m].std():.0f}"
                             for m in sorted(methods, key=lambda m: -final[m].mean()))
@@ -697,12 +706,10 @@ def claims_of(groups, run_dirs):
     for name in ("hopper no-pos", "hopper no-vel"):
         s = at(name)
         claim = f"{name}: L-SDE is the best-performing method (highest final return and mean return over the curve, §14 item 4)"
-        others = [m for m in s.measured() if m != "lsde"]
-        if not s.has("lsde") or not others:
-            claims.not_measured(claim, s.lacking(["lsde"]) or f"no method beside L-SDE on {name}")
+        measured = lsde_and_rivals(claims, s, name, claim)
+        if measured is None:
             continue
-        methods = s.measured()
-        steps = s.common(methods)
+        methods, steps = measured
         final = {m: s.groups[m].per_seed(steps)[:, -1].mean() for m in methods}
         curve = {m: s.groups[m].per_seed(steps).mean() for m in methods}
         top_final, top_curve = max(final, key=final.get), max(curve, key=curve.get)
