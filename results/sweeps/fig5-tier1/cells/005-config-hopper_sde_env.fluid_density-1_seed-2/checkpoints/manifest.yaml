@@ -1,5 +1,5 @@
-epochs_done: 6
-state: state-6.pt
-models: models-6.pt
+epochs_done: 13
+state: state-13.pt
+models: models-13.pt
 model_pool: false
 phase: running
