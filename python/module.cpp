@@ -71,7 +71,7 @@ YAML::Node to_yaml(const py::handle& value) {
     return seq;
   }
   if (py::hasattr(value, "tolist")) return to_yaml(value.attr("tolist")());  // numpy scalars and arrays
-  if (py::isinstance<py::float_>(value.attr("__float__")())) return YAML::Node(py::repr(value.attr("__float__")()).cast<std::string>());
+  if (py::hasattr(value, "__float__")) return to_yaml(py::float_(py::reinterpret_borrow<py::object>(value)));  // other real numbers
   throw BadInput("cannot pass a Python " + py::str(value.get_type().attr("__name__")).cast<std::string>() +
                  " as a config value (give numbers, strings, booleans, lists or dicts)");
 }

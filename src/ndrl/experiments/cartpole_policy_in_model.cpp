@@ -82,17 +82,19 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
     // rows beside it, in returns-<policy>.csv, written after the agent.
     const std::string step = "sac-" + policy;
     const auto older_rows = dir.checkpoints() / ("returns-" + policy + ".csv");
+    // One read of the step: its rows and the metrics log saved with it, taken only when the
+    // policy finished (a step of an older build without its rows file ran again).
     std::string rows;
+    MetricsLog saved;
     if (steps.done(step)) {
       nn::Checkpoint result;
       result.add_optional("returns", rows);
-      steps.restore(step, result);
+      steps.restore(step, result, &saved, dir.file("metrics.csv"));
       if (rows.empty() && std::filesystem::exists(older_rows)) rows = read_file(older_rows);
     }
     if (!rows.empty()) {
       log->info("policy {}: reusing the finished result in {}", policy, steps.file(step).string());
-      nn::Checkpoint none;
-      steps.restore(step, none, &metrics, dir.file("metrics.csv"));
+      metrics = std::move(saved);
     } else {
       const Activity training("SAC policy " + policy);
       const std::uint64_t policy_seed = Rng::derive(seed, "policy." + policy).next_u64();
