@@ -18,7 +18,9 @@
 #include "ndrl/core/interrupt.hpp"
 #include "ndrl/core/log.hpp"
 #include "ndrl/core/process.hpp"
+#include "ndrl/core/progress.hpp"
 #include "ndrl/core/run_dir.hpp"
+#include "ndrl/core/run_status.hpp"
 #include "ndrl/core/stats.hpp"
 #include "ndrl/core/torch_runtime.hpp"
 #include "ndrl/envs/registry.hpp"
@@ -202,6 +204,7 @@ int cmd_fit_model(const FitModelArgs& args) {
 int cmd_run(const std::string& config_path, const std::string& out, const std::vector<std::string>& overrides) {
   Config config = Config::from_file(config_path);
   config.apply_overrides(overrides);
+  progress::set_config_name(config_path);
   const auto dir = experiments::run_experiment(config, out);
   std::printf("run directory: %s\n", dir.c_str());
   return 0;
@@ -250,9 +253,13 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string threads_setting = "auto";
   std::string log_level = "info";
+  bool quiet = false;
   app.add_option("--threads", threads_setting, "LibTorch intra-op threads: auto (1 per process) or N")
       ->capture_default_str();
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")->capture_default_str();
+  app.add_flag("--quiet", quiet,
+               "No progress on the console (on a terminal a live line with rate and ETA, otherwise a line every 30 s); "
+               "log.txt keeps the plain lines");
 
   auto* envs_cmd = app.add_subcommand("envs", "List every environment with obs/action dims, dt and masked dims");
 
@@ -353,6 +360,16 @@ int main(int argc, char** argv) {
   sweep_cell_cmd->add_option("cell", sweep.cell, "Cell index (sweep.csv)")->required();
   sweep_cell_cmd->group("");
 
+  std::string status_dir;
+  auto* status_cmd = app.add_subcommand(
+      "status",
+      "Where a run stands, from its files alone (any shell, any machine sharing the filesystem; the run is not "
+      "disturbed): experiment, config and seed; running (its lock held), finished or stopped, with its last write; "
+      "epoch, env steps and phase; the last evaluation return; the rate and the ETA. Exit 2 when the directory holds "
+      "no run");
+  status_cmd->add_option("run_dir", status_dir, "Run directory (ndrl run --out, a sweep cell, fit-model --out)")
+      ->required();
+
   auto* doctor_cmd = app.add_subcommand(
       "doctor", "Report LibTorch, MuJoCo, the live BLAS, threads and a matmul GFLOP/s; exit 1 on the reference BLAS");
 
@@ -369,6 +386,9 @@ int main(int argc, char** argv) {
 
   try {
     init_logging(log_level);
+    progress::configure_from_env();
+    progress::set_quiet(quiet);
+    if (*status_cmd) return print_run_status(status_dir);
     const int threads = resolve_threads(threads_setting);
     configure_runtime(threads);
     set_provenance({NDRL_GIT_COMMIT, gemm::backend().name, torch_cpu_capability(), threads});

@@ -30,8 +30,10 @@
 #include "ndrl/core/gemm.hpp"
 #include "ndrl/core/interrupt.hpp"
 #include "ndrl/core/log.hpp"
+#include "ndrl/core/progress.hpp"
 #include "ndrl/core/rng.hpp"
 #include "ndrl/core/run_dir.hpp"
+#include "ndrl/core/run_status.hpp"
 #include "ndrl/core/torch_runtime.hpp"
 #include "ndrl/dynamics/transition_model.hpp"
 #include "ndrl/envs/env.hpp"
@@ -221,6 +223,39 @@ PYBIND11_MODULE(_ndrl, m) {
 
   m.def("set_log_level", &init_logging, py::arg("level"),
         "Log level of the core's messages on stderr: trace, debug, info, warn (the default), error, off.");
+  m.def("set_quiet", &progress::set_quiet, py::arg("quiet"),
+        "No progress lines on stderr (the CLI's --quiet); a run's log.txt keeps them.");
+  m.def(
+      "run_status",
+      [](const std::filesystem::path& dir) {
+        const RunReport r = read_run_report(dir);
+        const std::time_t now = std::time(nullptr);
+        py::dict d;
+        d["state"] = run_state_name(r.state);
+        d["experiment"] = r.experiment;
+        d["config"] = r.config;
+        d["seed"] = r.seed;
+        d["pid"] = r.pid ? py::cast(*r.pid) : py::none();
+        d["host"] = r.host;
+        d["last_write_unix"] = static_cast<long long>(r.last_write_unix);
+        d["phase"] = r.phase;
+        d["phase_done"] = r.phase_done;
+        d["phase_total"] = r.phase_total;
+        d["phase_unit"] = r.phase_unit;
+        d["phase_rate_per_s"] = r.phase_rate;
+        d["run_unit"] = r.run_unit;
+        d["run_done"] = r.run_done;
+        d["run_total"] = r.run_total;
+        auto optional = [](const std::optional<double>& v) { return v ? py::cast(*v) : py::none(); };
+        d["phase_eta_s"] = optional(r.phase_eta_at(now));
+        d["run_eta_s"] = optional(r.run_eta_at(now));
+        d["run_eta_estimate"] = r.run_eta_estimate;
+        d["env_steps"] = optional(r.env_steps);
+        d["last_eval_return"] = optional(r.last_eval_return);
+        d["last_eval_env_steps"] = optional(r.last_eval_env_steps);
+        return d;
+      },
+      py::arg("run_dir"));
   m.def(
       "set_threads", [](int threads) { configure_runtime(threads); }, py::arg("threads"),
       "LibTorch intra-op threads for the calls that follow (the CLI's --threads).");
@@ -459,6 +494,7 @@ PYBIND11_MODULE(_ndrl, m) {
         Config config = Config::from_file(config_path.string());
         config.apply_overrides(overrides_of(overrides));
         set_run_provenance();
+        progress::set_config_name(config_path.string());
         return long_call([&] { return experiments::run_experiment(config, out); });
       },
       py::arg("config_path"), py::arg("out"), py::arg("overrides"));

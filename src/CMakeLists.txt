@@ -12,7 +12,9 @@ add_library(ndrl_core STATIC
   ndrl/core/log.cpp
   ndrl/core/metrics.cpp
   ndrl/core/process.cpp
+  ndrl/core/progress.cpp
   ndrl/core/rng.cpp
+  ndrl/core/run_status.cpp
   ndrl/core/stats.cpp
   ndrl/core/run_dir.cpp)
 target_include_directories(ndrl_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)

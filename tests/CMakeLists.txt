@@ -8,6 +8,7 @@ add_executable(ndrl_unit_tests
   core/error_test.cpp
   core/files_test.cpp
   core/process_test.cpp
+  core/progress_test.cpp
   core/rng_test.cpp
   core/stats_test.cpp
   envs/cartpole_test.cpp
@@ -58,6 +59,10 @@ add_test(NAME e2e.kill_at_write
 set_tests_properties(e2e.kill_at_write PROPERTIES LABELS "e2e")
 add_test(NAME e2e.interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/interrupt_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
 set_tests_properties(e2e.interrupt PROPERTIES LABELS "e2e")
+# Progress lines on and off a terminal, --quiet, and `ndrl status` on the four states of a run.
+add_test(NAME e2e.progress_status
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/progress_status_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
+set_tests_properties(e2e.progress_status PROPERTIES LABELS "e2e")
 add_test(NAME e2e.sweep_local COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/sweep_local_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
 set_tests_properties(e2e.sweep_local PROPERTIES LABELS "e2e")
 # Starts a single-node Slurm cluster on localhost (root, slurm-wlm and munge); exit 77 = skipped.

@@ -58,13 +58,29 @@ import torch  # noqa: E402,F401  (initialises the tensor types the extension han
 from ._ndrl import EnvSpec, ModelState, TaskFunctions as _TaskFunctions  # noqa: E402,F401
 
 __all__ = ["Box", "Env", "derive_seed", "EnvSpec", "Model", "ModelState", "MpcPlanner", "Sac", "TaskFunctions", "envs", "fit_model",
-           "load_model", "make", "plot", "run", "set_log_level", "set_threads"]
+           "load_model", "make", "plot", "run", "set_log_level", "set_quiet", "set_threads", "status"]
 
 
 def set_log_level(level):
     """The core's log level on stderr: trace, debug, info (the default, as the CLI's), warn,
     error or off."""
     _ndrl.set_log_level(level)
+
+
+def set_quiet(quiet=True):
+    """No progress lines on stderr (the CLI's --quiet). Off a terminal (Jupyter, a log) a long
+    call prints a plain line at most every 30 s; a run's log.txt keeps them either way."""
+    _ndrl.set_quiet(bool(quiet))
+
+
+def status(run_dir):
+    """Where a run stands, as `ndrl status RUN_DIR` says, from its files alone (it may be running
+    in another process or on another machine): a dict with "state" (running, finished or
+    stopped), "experiment", "config", "seed", "phase" with "phase_done"/"phase_total"/
+    "phase_unit"/"phase_rate_per_s", "run_unit"/"run_done"/"run_total", the ETAs in seconds
+    ("phase_eta_s", "run_eta_s", None when unknown or not running; "run_eta_estimate"),
+    "env_steps" and "last_eval_return". ValueError when the directory holds no run."""
+    return _ndrl.run_status(os.fspath(run_dir))
 
 
 def derive_seed(seed, name):

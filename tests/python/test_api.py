@@ -236,6 +236,11 @@ def test_run_and_plot_are_the_clis(tmp_path):
         assert (out / f).read_bytes() == (tmp_path / "cli" / f).read_bytes(), f
     ndrl.plot(out)
     assert (out / "figures").is_dir() and any((out / "figures").iterdir())
+    s = ndrl.status(out)  # as `ndrl status`: finished, named by the config it ran
+    assert (s["state"], s["experiment"], s["config"], s["seed"]) == ("finished", "cartpole-transition", str(cfg), "0")
+    assert s["run_unit"] == "stage" and s["run_eta_s"] is None
+    with pytest.raises(ValueError, match="holds no run"):
+        ndrl.status(tmp_path)
 
 
 def test_ctrl_c_in_a_long_call_raises_keyboard_interrupt(tmp_path):

@@ -6,12 +6,13 @@
 #include <vector>
 
 #include "ndrl/core/config.hpp"
+#include "ndrl/core/progress.hpp"
 #include "ndrl/envs/env.hpp"
 
 namespace ndrl::agents {
 
 PolicyEvaluation evaluate_batched(const BatchPolicy& policy, const EpisodeEnvFactory& make_env, int episodes,
-                                  int max_steps, int chunk) {
+                                  int max_steps, int chunk, const std::string& label) {
   require(episodes >= 0, "episodes", episodes, "must be >= 0");
   require(chunk >= 0, "chunk", chunk, "must be >= 0 (0 = all at once)");
   PolicyEvaluation e;
@@ -19,6 +20,8 @@ PolicyEvaluation evaluate_batched(const BatchPolicy& policy, const EpisodeEnvFac
   e.lengths.assign(static_cast<std::size_t>(episodes), 0);
   const int per_chunk = chunk == 0 ? std::max(episodes, 1) : chunk;
   torch::NoGradGuard no_grad;
+  progress::Phase bar(label, episodes, "episodes");
+  int finished = 0;
   for (int begin = 0; begin < episodes; begin += per_chunk) {
     const int end = std::min(episodes, begin + per_chunk);
     std::vector<std::unique_ptr<envs::Env>> envs;
@@ -48,8 +51,12 @@ PolicyEvaluation evaluate_batched(const BatchPolicy& policy, const EpisodeEnvFac
         ++e.lengths[i];
         obs[i - begin] = r.obs;
         const bool capped = max_steps > 0 && e.lengths[i] >= max_steps;
-        if (!(r.terminated || r.truncated || capped)) still.push_back(i);
+        if (!(r.terminated || r.truncated || capped))
+          still.push_back(i);
+        else
+          ++finished;
       }
+      bar.update(finished);
       running.swap(still);
     }
   }

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <memory>
 
 #include "ndrl/agents/sac_cartpole_loop.hpp"
@@ -26,9 +27,10 @@ using BatchPolicy = std::function<at::Tensor(const at::Tensor& obs)>;
 using EpisodeEnvFactory = std::function<std::unique_ptr<envs::Env>(int episode)>;
 
 // `episodes` episodes, each until termination or truncation (or `max_steps` steps when > 0),
-// `chunk` episodes at a time (0 = all at once). Actions are clipped to the action box.
+// `chunk` episodes at a time (0 = all at once). Actions are clipped to the action box. The
+// finished episodes are shown as the progress phase `label`.
 PolicyEvaluation evaluate_batched(const BatchPolicy& policy, const EpisodeEnvFactory& make_env, int episodes,
-                                  int max_steps = 0, int chunk = 1000);
+                                  int max_steps = 0, int chunk = 1000, const std::string& label = "evaluation");
 
 // The deterministic SAC policy tanh(mean) as a BatchPolicy.
 BatchPolicy deterministic_policy(Sac& agent);

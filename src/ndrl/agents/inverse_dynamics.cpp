@@ -8,6 +8,7 @@
 
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/metrics.hpp"
+#include "ndrl/core/progress.hpp"
 #include "ndrl/envs/env.hpp"
 #include "ndrl/nn/init.hpp"
 
@@ -86,6 +87,7 @@ InverseTrainReport train_inverse_dynamics(InverseDynamics& inverse, torch::optim
   std::int64_t saturated_total = 0;
   envs::Obs obs = target_env.reset();
   report.episodes = 1;
+  progress::Phase bar(phase, c.env_steps, "steps");
   for (int step = 1; step <= c.env_steps; ++step) {
     const auto s = torch::from_blob(obs.data(), {1, S}, torch::kFloat).clone();  // [1, S]
     at::Tensor a_src, s_hat, a_tar;
@@ -115,6 +117,7 @@ InverseTrainReport train_inverse_dynamics(InverseDynamics& inverse, torch::optim
     next = (next + 1) % c.buffer_capacity;
     size = std::min<std::int64_t>(size + 1, c.buffer_capacity);
     ++report.env_steps;
+    bar.update(static_cast<double>(report.env_steps));
 
     if (size > c.batch) {
       const auto rows = torch::randperm(size, batch_gen, torch::kLong).slice(0, 0, c.batch);

@@ -6,6 +6,7 @@
 
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/metrics.hpp"
+#include "ndrl/core/progress.hpp"
 #include "ndrl/core/rng.hpp"
 #include "ndrl/envs/env.hpp"
 #include "ndrl/envs/tensor_io.hpp"
@@ -60,7 +61,8 @@ PolicyEvaluation evaluate_policy(Sac& agent, envs::Env& env, int episodes, int m
 }
 
 SacCartPoleResult train_sac_cartpole(Sac& agent, envs::Env& env, envs::Env& eval_env,
-                                     const SacCartPoleLoopConfig& config, MetricsLog* metrics) {
+                                     const SacCartPoleLoopConfig& config, MetricsLog* metrics,
+                                     const std::string& label) {
   config.validate("sac_loop");
   const envs::EnvSpec& spec = env.spec();
   require(spec.obs_dim == agent.dims().obs_dim && spec.act_dim == agent.dims().act_dim, "env", spec.name,
@@ -72,6 +74,8 @@ SacCartPoleResult train_sac_cartpole(Sac& agent, envs::Env& env, envs::Env& eval
   auto policy_gen = nn::make_generator(Rng::derive(config.seed, "sac.policy").next_u64());
 
   SacCartPoleResult result;
+  // Its unit is the run's current one (a policy of the policy-in-model, a cell's source policy).
+  progress::Phase bar(label, config.n_episodes + 1, "episodes", progress::Share::run);
   for (int episode = 0; episode <= config.n_episodes && !result.budget_reached; ++episode) {
     auto obs = env.reset();
     double episode_return = 0.0;
@@ -101,6 +105,7 @@ SacCartPoleResult train_sac_cartpole(Sac& agent, envs::Env& env, envs::Env& eval
       if (r.terminated || r.truncated || result.budget_reached) break;
     }
     ++result.episodes;
+    bar.update(config.max_env_steps > 0 && result.budget_reached ? config.n_episodes + 1 : result.episodes);
     result.updates += updates;
     if (metrics) {
       const auto at = result.env_steps;

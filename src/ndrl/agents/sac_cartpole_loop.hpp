@@ -79,8 +79,9 @@ struct SacCartPoleResult {
 // Trains `agent` in `env`. Metrics (when given): per episode "train" episode_return,
 // episode_length and the episode's mean critic_loss, actor_loss, alpha, entropy; per monitoring
 // "monitor" mean_return, mean_length; at the end "final" mean_return, std_return; all at the
-// training env-step count.
+// training env-step count. Its episodes are shown as the progress phase `label`.
 SacCartPoleResult train_sac_cartpole(Sac& agent, envs::Env& env, envs::Env& eval_env,
-                                     const SacCartPoleLoopConfig& config, MetricsLog* metrics = nullptr);
+                                     const SacCartPoleLoopConfig& config, MetricsLog* metrics = nullptr,
+                                     const std::string& label = "SAC");
 
 }  // namespace ndrl::agents

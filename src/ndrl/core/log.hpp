@@ -3,7 +3,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -16,26 +15,8 @@ void init_logging(const std::string& level = "info");
 void log_to_file(const std::filesystem::path& path);
 std::shared_ptr<spdlog::logger> logger();
 
-// Shows the advance of a long job: on a terminal a redrawn line with rate and ETA, otherwise
-// a plain log line every `log_every_s` seconds.
-class Progress {
- public:
-  Progress(std::string label, long long total, std::string unit = "steps", double log_every_s = 10.0);
-  ~Progress();
-  void update(long long done);
-  void finish();
-
- private:
-  std::string line(long long done) const;
-
-  std::string label_;
-  long long total_;
-  std::string unit_;
-  double log_every_s_;
-  bool tty_;
-  bool finished_ = false;
-  long long done_ = 0;
-  std::chrono::steady_clock::time_point start_, last_draw_;
-};
+// Writes `message` as an info line to the run's log.txt alone (not the console); nothing
+// without a file sink. The progress lines of a terminal or --quiet go there (core/progress.hpp).
+void log_to_file_only(const std::string& message);
 
 }  // namespace ndrl

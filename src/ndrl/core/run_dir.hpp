@@ -3,6 +3,8 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 
 namespace ndrl {
@@ -27,6 +29,12 @@ class RunDir {
   // since, resumes when its text re-resolves to `resolved_config_yaml`, i.e. when the new options
   // hold their defaults. Its config.yaml is left as it is.
   using Reresolve = std::function<std::string(const std::string& existing_yaml)>;
+  //
+  // The directory is this process's while any copy of the RunDir lives: an open-file-description
+  // lock on active.lock (released by the kernel when the process ends, however it ends), so a second
+  // process opening it is refused with BadInput, and `ndrl status` tells a running run from a
+  // stopped one. Its status.yaml (core/progress.hpp) says "running" from here on, and
+  // "finished" when the last copy goes out of scope normally ("stopped" if an exception unwinds).
   static RunDir open(const std::filesystem::path& path, const std::string& resolved_config_yaml,
                      const Reresolve& reresolve = {});
 
@@ -35,9 +43,18 @@ class RunDir {
   std::filesystem::path checkpoints() const { return path_ / "checkpoints"; }
   bool resumed() const { return resumed_; }
 
+  struct Session;  // the lock and status of the open directory (run_dir.cpp)
+
  private:
   std::filesystem::path path_;
   bool resumed_ = false;
+  std::shared_ptr<Session> session_;
 };
+
+// The lock file of a run directory (RunDir::open).
+inline constexpr const char* kRunLockFile = "active.lock";
+// Whether a RunDir holds `dir`'s lock (another process's, or another open of this process's).
+// It only asks the kernel, so it never disturbs the run.
+bool run_dir_locked(const std::filesystem::path& dir);
 
 }  // namespace ndrl

@@ -14,6 +14,7 @@
 #include "ndrl/core/files.hpp"
 #include "ndrl/core/interrupt.hpp"
 #include "ndrl/core/log.hpp"
+#include "ndrl/core/progress.hpp"
 #include "ndrl/core/metrics.hpp"
 #include "ndrl/core/run_dir.hpp"
 #include "ndrl/dynamics/critic.hpp"
@@ -273,7 +274,7 @@ class Adaptation {
     loop.seed = Rng::derive_seed(c_.fit.seed, cell + "/sac.loop");
     auto env = target_env(L, Rng::derive_seed(c_.fit.seed, cell + "/sac.env"));
     MetricsLog m;
-    const auto r = agents::train_sac_cartpole(*agent, *env, *env, loop, &m);
+    const auto r = agents::train_sac_cartpole(*agent, *env, *env, loop, &m, cell + " scratch SAC");
     for (const auto& row : m.rows()) metrics.add(row.step, cell + "/" + row.phase, row.metric, row.value);
     logger()->info("{}: scratch SAC {} transitions, {} updates", cell, r.env_steps, r.updates);
     return agents::deterministic_policy(*agent);
@@ -458,16 +459,41 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
   MetricsLog source_metrics;
   Sources sources;
   const bool needs_models = has(c.policies, AdaptPolicy::ode) || has(c.policies, AdaptPolicy::sde);
+  const bool needs_ensemble = has(c.policies, AdaptPolicy::ens);
+  auto cell_step = [&](double L, AdaptPolicy policy) {
+    return "cells/L" + length_tag(L) + "-" + enum_name(policy);
+  };
+  const std::string efficiency_step = "cells/data-efficiency";
+  const bool measures_efficiency = c.data_efficiency.enabled && needs_models;
+  // A step done, in this build's format or an older one's <step>.csv.
+  auto step_done = [&](const std::string& step) {
+    return steps.done(step) || std::filesystem::exists(dir.checkpoints() / (step + ".csv"));
+  };
+  // The stages, for the run's ETA: the sources this run makes, each cell, the data efficiency.
+  std::vector<bool> stage_done;
+  if (!reuse) {
+    if (needs_models) stage_done.push_back(source_steps.done("source-models"));
+    if (needs_ensemble) stage_done.push_back(source_steps.done("source-ensemble"));
+    stage_done.push_back(source_steps.done("sac-source"));
+  }
+  for (double L : c.pole_lengths)
+    for (const AdaptPolicy p : c.policies) stage_done.push_back(step_done(cell_step(L, p)));
+  if (measures_efficiency) stage_done.push_back(step_done(efficiency_step));
+  progress::Stages stages(stage_done);
+  auto fit_source = [&](train::FittedModels& models, const std::string& step) {
+    const bool fitted = reuse || source_steps.done(step);
+    train::fit_or_load(models, *env, source_steps, step, source_metrics, source_metrics_file, reuse);
+    if (!fitted) stages.finished();
+  };
   if (needs_models) {
     sources.models = std::make_unique<train::FittedModels>(c.fit, spec);
-    train::fit_or_load(*sources.models, *env, source_steps, "source-models", source_metrics, source_metrics_file, reuse);
+    fit_source(*sources.models, "source-models");
   }
-  if (has(c.policies, AdaptPolicy::ens)) {
+  if (needs_ensemble) {
     train::FitModelConfig ens_config = c.fit;
     ens_config.model = train::ModelKind::ens;
     sources.ensemble = std::make_unique<train::FittedModels>(ens_config, spec);
-    train::fit_or_load(*sources.ensemble, *env, source_steps, "source-ensemble", source_metrics, source_metrics_file,
-                       reuse);
+    fit_source(*sources.ensemble, "source-ensemble");
   }
   sources.policy = std::make_unique<agents::Sac>(agents::SacDims::from_env(spec), c.sac, Rng::derive_seed(c.fit.seed, "source.sac.init"));
   const auto policy_file = source_steps.file("sac-source");
@@ -484,21 +510,18 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
     auto loop = c.source_loop;
     loop.seed = Rng::derive_seed(c.fit.seed, "source.sac.loop");
     MetricsLog m;
-    const auto r = agents::train_sac_cartpole(*sources.policy, *train_env, *eval_env, loop, &m);
+    const auto r = agents::train_sac_cartpole(*sources.policy, *train_env, *eval_env, loop, &m, "source SAC");
     for (const auto& row : m.rows()) source_metrics.add(row.step, "source-sac." + row.phase, row.metric, row.value);
     nn::Checkpoint step;
     sources.policy->add_to(step, "sac");  // as Sac::save, with the metrics
     source_steps.save("sac-source", step, source_metrics, source_metrics_file);
+    stages.finished();
     log->info("source policy: {} episodes, {} steps, source-env return {:.1f} +- {:.1f}", r.episodes, r.env_steps,
               r.final_eval.mean_return, r.final_eval.std_return);
   }
 
   // The cells: a step each, holding its result rows and its own metrics.
   const Adaptation adaptation(c, sources, spec);
-  auto cell_step = [&](double L, AdaptPolicy policy) {
-    return "cells/L" + length_tag(L) + "-" + enum_name(policy);
-  };
-  const std::string efficiency_step = "cells/data-efficiency";
   // A finished cell's rows and metrics: from its step, or from the <step>.csv (rows, written
   // last) and <step>.metrics.csv files of an older build. False when the cell has not finished.
   auto finished = [&](const std::string& step, std::string& rows, MetricsLog& metrics) {
@@ -545,6 +568,7 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
         row = adaptation.run_cell(L, policy, m);
         save_cell(step, row, m);
         write_metrics();
+        stages.finished();
       }
       table += row;
       ++done;
@@ -552,7 +576,7 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
     }
   }
   write_file_atomic(dir.file("adaptation.csv"), table);
-  if (c.data_efficiency.enabled && needs_models) {
+  if (measures_efficiency) {
     std::string rows;
     MetricsLog m;
     if (!finished(efficiency_step, rows, m)) {
@@ -560,6 +584,7 @@ void run_cartpole_adaptation(const CartpoleAdaptationConfig& c, const std::files
       m = MetricsLog();
       rows = adaptation.data_efficiency(m);
       save_cell(efficiency_step, rows, m);
+      stages.finished();
     }
     write_file_atomic(dir.file("data_efficiency.csv"),
                       "pole_length,model,train_windows,train_transitions,updates,val_mse_model,val_mse_raw\n" + rows);

@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "ndrl/core/config.hpp"
@@ -10,6 +11,7 @@
 #include "ndrl/core/interrupt.hpp"
 #include "ndrl/core/log.hpp"
 #include "ndrl/core/metrics.hpp"
+#include "ndrl/core/progress.hpp"
 #include "ndrl/core/run_dir.hpp"
 #include "ndrl/dynamics/learned_env.hpp"
 #include "ndrl/envs/registry.hpp"
@@ -57,18 +59,34 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
   const nn::ResumeDir model_steps(c.models_from.empty() ? dir.checkpoints()
                                                         : std::filesystem::path(c.models_from) / "checkpoints");
 
+  // The stages, for the run's ETA: each fit this run makes, then each policy.
+  const bool uses_models = std::any_of(c.policies.begin(), c.policies.end(),
+                                       [](PolicyEnv p) { return p == PolicyEnv::ode || p == PolicyEnv::sde; });
+  const bool uses_ensemble = std::find(c.policies.begin(), c.policies.end(), PolicyEnv::ens) != c.policies.end();
+  std::vector<bool> stage_done;
+  if (c.models_from.empty()) {
+    if (uses_models) stage_done.push_back(model_steps.done("models"));
+    if (uses_ensemble) stage_done.push_back(model_steps.done("ensemble"));
+  }
+  for (const PolicyEnv p : c.policies) stage_done.push_back(steps.done("sac-" + std::string(enum_name(p))));
+  progress::Stages stages(stage_done);
+
   std::unique_ptr<train::FittedModels> models, ensemble;
   for (const PolicyEnv p : c.policies) {
     if ((p == PolicyEnv::ode || p == PolicyEnv::sde) && !models) {
       models = std::make_unique<train::FittedModels>(c.fit, spec);
+      const bool fitted = !c.models_from.empty() || model_steps.done("models");
       train::fit_or_load(*models, *env, model_steps, "models", metrics, dir.file("metrics.csv"), !c.models_from.empty());
+      if (!fitted) stages.finished();
     }
     if (p == PolicyEnv::ens && !ensemble) {
       train::FitModelConfig ens_config = c.fit;
       ens_config.model = train::ModelKind::ens;
       ensemble = std::make_unique<train::FittedModels>(ens_config, spec);
+      const bool fitted = !c.models_from.empty() || model_steps.done("ensemble");
       train::fit_or_load(*ensemble, *env, model_steps, "ensemble", metrics, dir.file("metrics.csv"),
                          !c.models_from.empty());
+      if (!fitted) stages.finished();
     }
   }
 
@@ -118,7 +136,8 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
       loop.seed = Rng::derive(seed, "sac.loop." + policy).next_u64();
       MetricsLog policy_metrics;
       log->info("policy {}: SAC in {} (up to {} episodes)", policy, train_env->spec().name, loop.n_episodes + 1);
-      const auto result = agents::train_sac_cartpole(agent, *train_env, *eval_env, loop, &policy_metrics);
+      const auto result =
+          agents::train_sac_cartpole(agent, *train_env, *eval_env, loop, &policy_metrics, "SAC in " + policy);
       for (const auto& row : policy_metrics.rows()) metrics.add(row.step, "sac-" + policy + "." + row.phase, row.metric, row.value);
       for (std::size_t e = 0; e < result.final_eval.returns.size(); ++e)
         rows += csv_row(policy, e, result.final_eval.returns[e], result.final_eval.lengths[e], seed);
@@ -128,6 +147,7 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
       agent.add_to(entries, "sac");  // as Sac::save, with the returns and the metrics
       entries.add("returns", rows);
       steps.save(step, entries, metrics, dir.file("metrics.csv"));
+      stages.finished();
       log->info("policy {}: {} training steps, real-env return {:.1f} +- {:.1f} over {} episodes", policy,
                 result.env_steps, result.final_eval.mean_return, result.final_eval.std_return,
                 result.final_eval.returns.size());

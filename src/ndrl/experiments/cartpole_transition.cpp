@@ -7,6 +7,7 @@
 #include "ndrl/core/files.hpp"
 #include "ndrl/core/interrupt.hpp"
 #include "ndrl/core/log.hpp"
+#include "ndrl/core/progress.hpp"
 #include "ndrl/core/metrics.hpp"
 #include "ndrl/core/run_dir.hpp"
 #include "ndrl/core/stats.hpp"
@@ -55,14 +56,23 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
   MetricsLog metrics;
   const nn::ResumeDir steps(dir.checkpoints());
 
+  // The stages, for the run's ETA: the models, the ensemble, then the evaluation.
+  std::vector<bool> stage_done{steps.done("models")};
+  if (c.ensemble) stage_done.push_back(steps.done("ensemble"));
+  stage_done.push_back(false);
+  progress::Stages stages(stage_done);
   train::FittedModels models(c.fit, spec);
+  const bool models_fitted = steps.done("models");
   train::fit_or_load(models, *env, steps, "models", metrics, dir.file("metrics.csv"));
+  if (!models_fitted) stages.finished();
   train::FitModelConfig ens_config = c.fit;
   ens_config.model = train::ModelKind::ens;
   std::unique_ptr<train::FittedModels> ensemble;
   if (c.ensemble) {
     ensemble = std::make_unique<train::FittedModels>(ens_config, spec);
+    const bool fitted = steps.done("ensemble");
     train::fit_or_load(*ensemble, *env, steps, "ensemble", metrics, dir.file("metrics.csv"));
+    if (!fitted) stages.finished();
   }
 
   // Fresh real windows from an independent stream; every model starts from their s_0 and
@@ -129,6 +139,7 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
     }
   }
   write_file_atomic(dir.file("distribution_match.csv"), match);
+  stages.finished();
   log->info("wrote {}, {}", dir.file("paths.csv").string(), dir.file("distribution_match.csv").string());
 }
 

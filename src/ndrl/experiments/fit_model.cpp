@@ -10,6 +10,7 @@
 #include "ndrl/core/interrupt.hpp"
 #include "ndrl/core/log.hpp"
 #include "ndrl/core/metrics.hpp"
+#include "ndrl/core/progress.hpp"
 #include "ndrl/core/run_dir.hpp"
 #include "ndrl/envs/registry.hpp"
 #include "ndrl/envs/rollout.hpp"
@@ -86,7 +87,10 @@ void run_fit_model(const train::FitModelConfig& c, const std::filesystem::path& 
   train::FittedModels models(c, env->spec());
   MetricsLog metrics;
   // A rerun reuses the finished fit, or continues a killed one from its ".partial" save.
+  const bool fitted = run_steps(out).done(kModelStep);
+  progress::Stages stages({fitted});
   train::fit_or_load(models, *env, run_steps(out), kModelStep, metrics, dir.file("metrics.csv"));
+  if (!fitted) stages.finished();
   YAML::Node manifest(YAML::NodeType::Map);
   manifest["latest"] = "model.pt";
   manifest["kind"] = models.top->kind();

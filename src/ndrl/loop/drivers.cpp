@@ -1,6 +1,7 @@
 #include "ndrl/loop/drivers.hpp"
 
 #include "ndrl/core/interrupt.hpp"
+#include "ndrl/core/progress.hpp"
 #include "ndrl/loop/phases.hpp"
 
 namespace ndrl::loop {
@@ -8,12 +9,15 @@ namespace ndrl::loop {
 namespace {
 
 // Restores the checkpoint or runs `start` and checkpoints it.
+// The run is planned in epochs (its whole-run ETA), counting those a resume restored.
 template <class Start>
 void resume_or_start(RunState& s, const RunDir& dir, Start&& start) {
-  if (restore_checkpoint(s, dir)) return;
-  const Activity warming("warm-up");
-  start(s);
-  save_checkpoint(s, dir);
+  if (!restore_checkpoint(s, dir)) {
+    const Activity warming("warm-up");
+    start(s);
+    save_checkpoint(s, dir);
+  }
+  progress::plan_run("epoch", s.config.epochs, s.progress.epochs_done);
 }
 
 Activity epoch_activity(const RunState& s, int epoch) {

@@ -10,6 +10,7 @@
 #include "ndrl/core/csv.hpp"
 #include "ndrl/core/files.hpp"
 #include "ndrl/core/log.hpp"
+#include "ndrl/core/progress.hpp"
 #include "ndrl/envs/registry.hpp"
 #include "ndrl/envs/tensor_io.hpp"
 #include "ndrl/nn/init.hpp"
@@ -97,7 +98,8 @@ ActionSource planner_actions(RunState& s) {
 namespace {
 
 // One episode from o, at most `cap` steps; returns its length.
-int run_episode(RunState& s, const ActionSource& source, envs::Obs o, int cap, EpochStreams& streams) {
+int run_episode(RunState& s, const ActionSource& source, envs::Obs o, int cap, EpochStreams& streams,
+                progress::Phase& steps_bar) {
   const auto& c = s.config;
   auto& gen = streams.gen;
   train::Episode ep;
@@ -118,6 +120,7 @@ int run_episode(RunState& s, const ActionSource& source, envs::Obs o, int cap, E
     ep.obs.push_back(r.obs);
     episode_return += r.reward;
     o = r.obs;
+    steps_bar.advance();
     if (r.terminated || r.truncated) break;
     if (s.replay.size() > c.sac.batch) {
       auto batch = s.replay.sample(c.sac.batch, streams.rng);
@@ -134,6 +137,7 @@ int run_episode(RunState& s, const ActionSource& source, envs::Obs o, int cap, E
   s.progress.env_steps += length;
   s.progress.sac_updates += updates;
   ++s.progress.episodes;
+  progress::set_field("env_steps", static_cast<double>(s.progress.env_steps));
   if (c.planning_model())
     train::store_episode(ep, c.fit.data.window, c.val_ratio, /*tail_to_train=*/true, s.model_train, s.model_val,
                          streams.rng);
@@ -157,7 +161,12 @@ int run_episode(RunState& s, const ActionSource& source, envs::Obs o, int cap, E
 
 }  // namespace
 
+std::string epoch_label(const RunState& s, int epoch) {
+  return "epoch " + std::to_string(epoch + 1) + "/" + std::to_string(s.config.epochs);
+}
+
 void run_episodes(RunState& s, const ActionSource& source, int epoch, EpochStreams& streams) {
+  progress::Phase bar(epoch_label(s, epoch) + " env steps", s.config.epoch_length, "steps", progress::Share::run);
   int steps = 0;
   bool first = true;
   while (steps < s.config.epoch_length) {
@@ -165,7 +174,7 @@ void run_episodes(RunState& s, const ActionSource& source, int epoch, EpochStrea
     const envs::Obs o =
         first ? s.env->reset(Rng::derive_seed(s.seed, "epoch." + std::to_string(epoch) + ".env")) : s.env->reset();
     first = false;
-    steps += run_episode(s, source, o, cap, streams);
+    steps += run_episode(s, source, o, cap, streams, bar);
   }
 }
 
@@ -200,6 +209,7 @@ double run_mbpo_epoch(RunState& s, int epoch, EpochStreams& streams) {
   if (s.model_pool->capacity() != capacity)
     s.model_pool = std::make_unique<agents::ReplayBuffer>(s.model_pool->resized(capacity));
   envs::Obs o = s.env->reset(Rng::derive_seed(s.seed, "epoch." + std::to_string(epoch) + ".env"));
+  progress::Phase bar(epoch_label(s, epoch) + " env steps", c.epoch_length, "steps", progress::Share::run);
   std::int64_t epoch_updates = 0;
   double episode_return = 0.0;
   int episode_length = 0;
@@ -209,6 +219,7 @@ double run_mbpo_epoch(RunState& s, int epoch, EpochStreams& streams) {
     const auto r = s.env->step(a);
     push_env_pool(s, o, a, r);
     ++s.progress.env_steps;
+    bar.advance();
     episode_return += r.reward;
     ++episode_length;
     if (s.replay.size() > c.mbpo.min_pool)
@@ -223,6 +234,7 @@ double run_mbpo_epoch(RunState& s, int epoch, EpochStreams& streams) {
       s.metrics.add(s.progress.env_steps, "train", "episode_return", episode_return);
       s.metrics.add(s.progress.env_steps, "train", "episode_length", episode_length);
       ++s.progress.episodes;
+      progress::set_field("env_steps", static_cast<double>(s.progress.env_steps));
       episode_return = 0.0;
       episode_length = 0;
       o = s.env->reset();
@@ -243,11 +255,13 @@ double evaluate(RunState& s, int epoch) {
   const auto e = agents::evaluate_batched(
       [&](const at::Tensor& obs) { return s.agent.act(st.obs_to_model(obs), agents::ActMode::deterministic); },
       [&](int k) { return envs::make_env(fit.env, fit.env_options, Rng::derive_seed(base, std::to_string(k))); },
-      s.config.eval_episodes);
+      s.config.eval_episodes, 0, 1000, epoch_label(s, epoch) + " evaluation");
   for (std::size_t k = 0; k < e.returns.size(); ++k)
     s.eval_rows.push_back(csv_cells(s.progress.env_steps, k, e.returns[k], e.lengths[k], s.seed));
   s.metrics.add(s.progress.env_steps, "eval", "mean_return", e.mean_return);
   s.metrics.add(s.progress.env_steps, "eval", "std_return", e.std_return);
+  progress::set_field("last_eval_return", e.mean_return);
+  progress::set_field("last_eval_env_steps", static_cast<double>(s.progress.env_steps));
   return e.mean_return;
 }
 
@@ -292,6 +306,8 @@ void finish_epoch(RunState& s, const RunDir& dir, int epoch, Clock::time_point s
                  epoch + 1, s.config.epochs, at, mean_return, epoch_s, model_s);
   s.progress.epochs_done = epoch + 1;
   save_checkpoint(s, dir);
+  progress::set_field("env_steps", static_cast<double>(at));
+  progress::unit_done(s.progress.epochs_done);
 }
 
 }  // namespace ndrl::loop

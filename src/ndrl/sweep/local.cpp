@@ -18,6 +18,7 @@
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/files.hpp"
 #include "ndrl/core/process.hpp"
+#include "ndrl/core/progress.hpp"
 #include "ndrl/sweep/detail.hpp"
 
 namespace ndrl::sweep {
@@ -188,10 +189,14 @@ int run_sweep_local(const Sweep& sweep, const LocalOptions& options) {
     std::string eta;
     if (finished_here > 0 && left > 0)
       eta = ", ETA " + format_duration(finished_time / finished_here * std::ceil(static_cast<double>(left) / jobs));
+    progress::before_log_line();  // a live line (a terminal) is cleared first and drawn again after
     std::printf("[%d/%d done, %zu running, %zu failed] cell %d (%s) %s%s\n", done, total, running.size(), failed.size(),
                 cell.index, cell.name.c_str(), what.c_str(), eta.c_str());
     std::fflush(stdout);
+    progress::after_log_line();
   };
+  // The cells this launcher runs to their end, done or failed.
+  progress::Phase bar("sweep " + sweep.spec.name, static_cast<double>(todo.size()), "cells");
 
   StopSignals stop;
   bool stopping = false;
@@ -228,6 +233,7 @@ int run_sweep_local(const Sweep& sweep, const LocalOptions& options) {
     int wait_status = 0;
     const pid_t pid = ::waitpid(-1, &wait_status, WNOHANG);
     if (pid <= 0) {
+      bar.update(finished_here);
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
       continue;
     }

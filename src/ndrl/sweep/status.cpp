@@ -9,6 +9,7 @@
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/files.hpp"
 #include "ndrl/core/process.hpp"
+#include "ndrl/core/run_status.hpp"
 #include "ndrl/sweep/detail.hpp"
 
 namespace ndrl::sweep {
@@ -37,6 +38,20 @@ std::string last_log_message(const fs::path& cell_dir) {
     if (level_end != std::string::npos) line = line.substr(level_end + 1);
   }
   return line;
+}
+
+// A running cell's ETA from its run's status.yaml (`ndrl status`): "ETA 1h 52m (estimate)", or ""
+// when its run has not said yet.
+std::string cell_eta(const fs::path& cell_dir) {
+  if (!fs::exists(cell_dir / "config.yaml")) return "";
+  const RunReport r = read_run_report(cell_dir);
+  const std::string eta = run_eta_summary(r, std::time(nullptr));
+  if (eta.empty()) return "";
+  std::string where;
+  if (!r.run_unit.empty() && r.run_total > 0)
+    where = r.run_unit + " " + std::to_string(static_cast<int>(r.run_done) + 1) + "/" +
+            std::to_string(static_cast<int>(r.run_total)) + ", ";
+  return where + "ETA " + eta;
 }
 
 }  // namespace
@@ -88,6 +103,8 @@ int print_sweep_status(const Sweep& sweep) {
     else if (gone) note = "its process is gone (interrupted; a rerun resumes it)";
     if (s.state == CellState::running && !gone) {
       if (s.started_unix > 0) elapsed = format_duration(now_unix() - s.started_unix);  // so far
+      const std::string eta = cell_eta(sweep.cell_dir(cell));
+      if (!eta.empty()) note += (note.empty() ? "" : "; ") + eta;
       const std::string last = last_log_message(sweep.cell_dir(cell));
       if (!last.empty()) note += (note.empty() ? "" : "; ") + last;
     }

@@ -1,3 +1,4 @@
+#include "ndrl/core/progress.hpp"
 #include "ndrl/train/ensemble_fit.hpp"
 
 #include <torch/torch.h>
@@ -144,6 +145,8 @@ EnsembleFitReport EnsembleTrainer::fit_split(const dynamics::EnsembleData& train
     }
   }
   const auto long_opts = torch::TensorOptions().dtype(torch::kLong).device(x_train.device());
+  // Without an epoch budget the fit runs until its holdout stops improving: no total to show.
+  progress::Phase bar(phase + " fit", config_.max_epochs, "epochs", progress::Share::none, first_epoch);
   for (int epoch = first_epoch; !finished && (config_.max_epochs == 0 || epoch < config_.max_epochs); ++epoch) {
     if (resume && epoch > first_epoch) resume->save(state(epoch, false), gen, metrics);
     std::vector<at::Tensor> perms;
@@ -168,6 +171,7 @@ EnsembleFitReport EnsembleTrainer::fit_split(const dynamics::EnsembleData& train
       ++report.updates;
     }
     report.epochs = epoch + 1;
+    bar.update(report.epochs);
     report.last_train_loss = loss_sum / batches;
 
     const auto mse = model_.holdout_mse(x_holdout, holdout.targets).cpu().contiguous();

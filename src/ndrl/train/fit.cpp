@@ -7,6 +7,7 @@
 
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
+#include "ndrl/core/progress.hpp"
 #include "ndrl/train/early_stopper.hpp"
 
 namespace ndrl::train {
@@ -68,6 +69,11 @@ FitReport fit_windows(torch::nn::Module& model, torch::optim::Optimizer& optimiz
       first_epoch = s->next_epoch;
     }
   }
+  // The epochs the fit can take: its budget, or as many as its update cap allows.
+  const std::int64_t batches_per_epoch = std::max<std::int64_t>(1, (train.size() + config.batch - 1) / config.batch);
+  const std::int64_t epochs_in_cap = capped ? (config.max_updates + batches_per_epoch - 1) / batches_per_epoch : config.max_epochs;
+  progress::Phase bar(phase + " fit", static_cast<double>(std::min<std::int64_t>(config.max_epochs, epochs_in_cap)),
+                      "epochs", progress::Share::none, first_epoch);
   for (int epoch = first_epoch; epoch < config.max_epochs; ++epoch) {
     if (resume && epoch > first_epoch) resume->save(state(epoch, false), gen, metrics);
     if (capped && report.updates >= config.max_updates) {
@@ -91,6 +97,7 @@ FitReport fit_windows(torch::nn::Module& model, torch::optim::Optimizer& optimiz
       ++report.updates;
     }
     report.epochs = epoch + 1;
+    bar.update(report.epochs);
     report.last_train = train_sum / std::max(batches, 1);
     if (metrics) metrics->add(step_offset + epoch, phase, "train_loss", report.last_train);
     const bool last = epoch + 1 == config.max_epochs || (capped && report.updates >= config.max_updates);

@@ -9,6 +9,7 @@
 
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
+#include "ndrl/core/progress.hpp"
 
 namespace ndrl::train {
 
@@ -61,6 +62,7 @@ WganReport train_wgan(dynamics::TransitionModel& model, dynamics::WganCritic& cr
         shadow.push_back(p.detach().clone());
       }
   }
+  progress::Phase bar(phase + " (WGAN-GP)", iterations, "iterations");
   for (int it = 0; it < iterations; ++it) {
     WindowSet batch;
     for (int c = 0; c < config.n_critic; ++c) {
@@ -105,6 +107,7 @@ WganReport train_wgan(dynamics::TransitionModel& model, dynamics::WganCritic& cr
       metrics->add(step, phase, "gp", report.gradient_penalty);
       metrics->add(step, phase, "w_distance", report.w_distance);
     }
+    bar.update(it + 1);
     if (after_iteration) after_iteration(it + 1);
   }
   if (!shadow.empty() && iterations > 0) {

@@ -1,0 +1,412 @@
+#include "ndrl/core/progress.hpp"
+
+#include <fmt/format.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <mutex>
+
+#include "ndrl/core/error.hpp"
+#include "ndrl/core/files.hpp"
+#include "ndrl/core/log.hpp"
+
+namespace ndrl::progress {
+namespace fs = std::filesystem;
+
+Estimate estimate(double advanced, double remaining, double elapsed_s) {
+  Estimate e;
+  if (elapsed_s <= 0.0 || advanced <= 0.0) return e;
+  e.rate = advanced / elapsed_s;
+  e.eta_s = std::max(0.0, remaining) / e.rate;
+  return e;
+}
+
+std::string format_duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const auto s = static_cast<long long>(std::llround(seconds));
+  if (s < 60) return fmt::format("{}s", s);
+  if (s < 3600) return fmt::format("{}m {:02}s", s / 60, s % 60);
+  if (s < 86400) return fmt::format("{}h {:02}m", s / 3600, (s % 3600) / 60);
+  return fmt::format("{}d {:02}h", s / 86400, (s % 86400) / 3600);
+}
+
+std::string format_rate(double per_second) {
+  if (!std::isfinite(per_second) || per_second < 0) return "?";
+  if (per_second >= 100) return fmt::format("{:.0f}", per_second);
+  if (per_second >= 10) return fmt::format("{:.1f}", per_second);
+  if (per_second >= 1) return fmt::format("{:.2f}", per_second);
+  return fmt::format("{:#.3g}", per_second);
+}
+
+namespace {
+
+std::string format_count(double x) {
+  if (std::fabs(x - std::round(x)) < 1e-9) return fmt::format("{}", static_cast<long long>(std::llround(x)));
+  return fmt::format("{:.1f}", x);
+}
+
+// One run of the process (nested runs stack; the innermost is reported).
+struct RunTrack {
+  fs::path dir;
+  std::string experiment, config, seed, started_utc;
+  std::string unit;
+  int total = 0, done_at_start = 0, done = 0;
+  bool planned = false, unit_finished_here = false;
+  double plan_s = 0.0;
+  std::vector<std::pair<std::string, double>> fields;
+  double last_write_s = -1e300;
+};
+
+struct State {
+  std::recursive_mutex mutex;
+  std::function<double()> clock;
+  std::optional<Mode> forced;
+  bool quiet = false;
+  std::string config_name;
+  std::vector<RunTrack> runs;
+  std::vector<Phase*> phases;  // innermost last
+  std::string live;            // the live line on screen; "" when none
+  double last_draw_s = -1e300;
+  std::optional<double> last_plain_s;  // none until the first phase
+};
+
+State& state() {
+  static State s;
+  return s;
+}
+
+std::string utc_now() {
+  char when[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return when;
+}
+
+int terminal_width() {
+  winsize w{};
+  if (::ioctl(STDERR_FILENO, TIOCGWINSZ, &w) == 0 && w.ws_col > 10) return w.ws_col;
+  return 120;
+}
+
+void draw_live(State& s, const std::string& line) {
+  std::string shown = line;
+  const auto width = static_cast<std::size_t>(terminal_width() - 1);
+  if (shown.size() > width) shown = shown.substr(0, width);  // one screen row, or \r cannot rewrite it
+  std::fprintf(stderr, "\r%s\033[K", shown.c_str());
+  std::fflush(stderr);
+  s.live = shown;
+}
+
+void clear_live(State& s) {
+  if (s.live.empty()) return;
+  std::fputs("\r\033[K", stderr);
+  std::fflush(stderr);
+  s.live.clear();
+}
+
+// A plain line: to the console and log.txt (plain mode), or to log.txt alone.
+void plain_line(const std::string& line) {
+  if (mode() == Mode::plain)
+    logger()->info("{}", line);
+  else
+    log_to_file_only(line);
+}
+
+struct RunEta {
+  double done_now = 0.0;  // units, with the sharing phase's fraction of the current one
+  Estimate e;
+  bool estimate = true;
+};
+
+std::optional<RunEta> run_eta(const State& s, double now) {
+  if (s.runs.empty() || !s.runs.back().planned || s.runs.back().total <= 0) return std::nullopt;
+  const RunTrack& r = s.runs.back();
+  double fraction = 0.0;
+  for (auto it = s.phases.rbegin(); it != s.phases.rend(); ++it)
+    if ((*it)->share() == Share::run) {
+      fraction = std::min((*it)->fraction(), 0.999);
+      break;
+    }
+  RunEta eta;
+  eta.done_now = std::min<double>(r.total, r.done + fraction);
+  eta.e = estimate(eta.done_now - r.done_at_start, r.total - eta.done_now, now - r.plan_s);
+  if (eta.done_now >= r.total) eta.e.eta_s = 0.0;
+  eta.estimate = !r.unit_finished_here;
+  return eta;
+}
+
+std::string run_eta_text(const State& s, double now) {
+  const auto eta = run_eta(s, now);
+  if (!eta) return "";
+  const RunTrack& r = s.runs.back();
+  std::string text = fmt::format("run: {} {}/{}, ETA {}", r.unit, std::min(r.done + 1, r.total), r.total,
+                                 eta->e.eta_s ? format_duration(*eta->e.eta_s) : "?");
+  if (eta->estimate) text += " (estimate until one " + r.unit + " has finished)";
+  return text;
+}
+
+void write_status(State& s, double now, const std::string& state_name) {
+  if (s.runs.empty()) return;
+  RunTrack& r = s.runs.back();
+  r.last_write_s = now;
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  auto put = [&](const std::string& key, const auto& value) { out << YAML::Key << key << YAML::Value << value; };
+  put("experiment", r.experiment);
+  put("config", r.config);
+  put("seed", r.seed);
+  put("state", state_name);
+  put("pid", static_cast<long long>(::getpid()));
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "unknown");
+  put("host", std::string(host));
+  put("started_utc", r.started_utc);
+  put("updated_utc", utc_now());
+  put("updated_unix", static_cast<long long>(std::time(nullptr)));
+  if (const auto eta = run_eta(s, now)) {
+    put("run_unit", r.unit);
+    put("run_total", r.total);
+    put("run_done", eta->done_now);
+    put("run_rate_per_s", eta->e.rate);
+    if (eta->e.eta_s) put("run_eta_s", *eta->e.eta_s);
+    put("run_eta_estimate", eta->estimate);
+  }
+  if (!s.phases.empty()) {
+    const Phase& p = *s.phases.back();
+    const auto e = p.estimate_now();
+    put("phase", p.label());
+    put("phase_done", p.done());
+    put("phase_total", p.total());
+    put("phase_unit", p.unit());
+    put("phase_line", p.line());
+    put("phase_rate_per_s", e.rate);
+    if (e.eta_s) put("phase_eta_s", *e.eta_s);
+  }
+  for (const auto& [key, value] : r.fields) put(key, value);
+  out << YAML::EndMap;
+  try {
+    write_file_atomic(r.dir / "status.yaml",
+                      "# What this run's process last said of itself; `ndrl status DIR` reads it.\n" +
+                          std::string(out.c_str()) + "\n");
+  } catch (const std::exception& e) {
+    logger()->warn("could not write {}: {}", (r.dir / "status.yaml").string(), e.what());
+  }
+}
+
+void maybe_write_status(State& s, double now, double every) {
+  if (!s.runs.empty() && now - s.runs.back().last_write_s >= every) write_status(s, now, "running");
+}
+
+}  // namespace
+
+void set_clock(std::function<double()> clock) {
+  std::lock_guard lock(state().mutex);
+  state().clock = std::move(clock);
+}
+
+double now_s() {
+  auto& s = state();
+  if (s.clock) return s.clock();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+namespace {
+double g_plain_every = kPlainEvery;
+}
+
+void configure_from_env() {
+  const char* value = std::getenv("NDRL_PROGRESS_EVERY");
+  if (value == nullptr) return;
+  char* end = nullptr;
+  const double s = std::strtod(value, &end);
+  if (end == value || *end != '\0' || !std::isfinite(s) || s <= 0)
+    throw BadInput(std::string("environment variable NDRL_PROGRESS_EVERY = ") + value +
+                   ": must be a number of seconds > 0 (between plain progress lines; default 30)");
+  g_plain_every = s;
+}
+
+double plain_every() { return g_plain_every; }
+
+void set_quiet(bool quiet) { state().quiet = quiet; }
+void force_mode(std::optional<Mode> mode) { state().forced = mode; }
+
+Mode mode() {
+  const auto& s = state();
+  if (s.forced) return *s.forced;
+  if (s.quiet) return Mode::quiet;
+  static const bool tty = ::isatty(STDERR_FILENO) == 1;
+  return tty ? Mode::live : Mode::plain;
+}
+
+void set_config_name(const std::string& config_path) {
+  std::lock_guard lock(state().mutex);
+  state().config_name = config_path;
+}
+
+void begin_run(const fs::path& dir, const std::string& config_yaml) {
+  auto& s = state();
+  std::lock_guard lock(s.mutex);
+  RunTrack r;
+  r.dir = dir;
+  try {
+    const YAML::Node yaml = YAML::Load(config_yaml);
+    if (yaml.IsMap() && yaml["experiment"]) r.experiment = yaml["experiment"].as<std::string>();
+    if (yaml.IsMap() && yaml["seed"]) r.seed = yaml["seed"].as<std::string>();
+  } catch (const std::exception&) {
+  }
+  r.config = s.config_name;
+  s.config_name.clear();  // one run's name; the next run of the process (Python) names its own
+  r.started_utc = utc_now();
+  s.runs.push_back(std::move(r));
+  write_status(s, now_s(), "running");
+}
+
+void end_run(const fs::path& dir, bool finished) {
+  auto& s = state();
+  std::lock_guard lock(s.mutex);
+  if (s.runs.empty() || s.runs.back().dir != dir) return;
+  clear_live(s);
+  write_status(s, now_s(), finished ? "finished" : "stopped");
+  s.runs.pop_back();
+}
+
+void plan_run(const std::string& unit, int total, int done) {
+  auto& s = state();
+  std::lock_guard lock(s.mutex);
+  if (s.runs.empty()) return;
+  RunTrack& r = s.runs.back();
+  r.unit = unit;
+  r.total = total;
+  r.done = r.done_at_start = std::min(done, total);
+  r.planned = true;
+  r.unit_finished_here = false;
+  r.plan_s = now_s();
+  write_status(s, r.plan_s, "running");
+}
+
+void unit_done(int done) {
+  auto& s = state();
+  std::lock_guard lock(s.mutex);
+  if (s.runs.empty() || !s.runs.back().planned) return;
+  RunTrack& r = s.runs.back();
+  r.done = std::min(done, r.total);
+  if (r.done > r.done_at_start) r.unit_finished_here = true;
+  write_status(s, now_s(), "running");
+}
+
+void set_field(const std::string& key, double value) {
+  auto& s = state();
+  std::lock_guard lock(s.mutex);
+  if (s.runs.empty()) return;
+  auto& fields = s.runs.back().fields;
+  const auto it = std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return f.first == key; });
+  if (it == fields.end())
+    fields.emplace_back(key, value);
+  else
+    it->second = value;
+}
+
+Stages::Stages(const std::vector<bool>& done) {
+  done_ = static_cast<int>(std::count(done.begin(), done.end(), true));
+  plan_run("stage", static_cast<int>(done.size()), done_);
+}
+
+std::string run_eta_text() {
+  auto& s = state();
+  std::lock_guard lock(s.mutex);
+  return run_eta_text(s, now_s());
+}
+
+Phase::Phase(std::string label, double total, std::string unit, Share share, double start)
+    : label_(std::move(label)),
+      unit_(std::move(unit)),
+      total_(total),
+      share_(share),
+      start_done_(start),
+      start_s_(now_s()),
+      done_(start) {
+  auto& s = state();
+  std::lock_guard lock(s.mutex);
+  if (!s.last_plain_s) s.last_plain_s = start_s_;
+  s.phases.push_back(this);
+  maybe_write_status(s, start_s_, 1.0);
+}
+
+Phase::~Phase() {
+  auto& s = state();
+  std::lock_guard lock(s.mutex);
+  const double now = now_s();
+  const bool was_drawn = !s.live.empty() && !s.phases.empty() && s.phases.back() == this;
+  s.phases.erase(std::remove(s.phases.begin(), s.phases.end(), this), s.phases.end());
+  if (was_drawn) clear_live(s);
+  const double elapsed = now - start_s_;
+  if (elapsed >= plain_every()) {
+    const auto e = estimate(done_ - start_done_, 0.0, elapsed);
+    plain_line(fmt::format("{}: {}/{} {} in {} ({} {}/s)", label_, format_count(done_), format_count(total_), unit_,
+                           format_duration(elapsed), format_rate(e.rate), unit_));
+  }
+  maybe_write_status(s, now, 1.0);
+}
+
+double Phase::fraction() const { return total_ > 0 ? std::clamp(done_ / total_, 0.0, 1.0) : 0.0; }
+
+Estimate Phase::estimate_now() const { return estimate(done_ - start_done_, total_ - done_, now_s() - start_s_); }
+
+std::string Phase::line() const {
+  auto& s = state();
+  std::lock_guard lock(s.mutex);
+  const double now = now_s();
+  const auto e = estimate(done_ - start_done_, total_ - done_, now - start_s_);
+  std::string text = fmt::format("{}: {}/{} {} ({:.0f}%), ", label_, format_count(done_), format_count(total_), unit_,
+                                 100.0 * fraction());
+  text += e.eta_s ? fmt::format("{} {}/s", format_rate(e.rate), unit_) : "rate ?";
+  text += fmt::format(", elapsed {}, ETA {}", format_duration(now - start_s_),
+                      e.eta_s ? format_duration(*e.eta_s) : "?");
+  const std::string run = run_eta_text(s, now);
+  if (!run.empty()) text += "; " + run;
+  return text;
+}
+
+void Phase::update(double done) {
+  auto& s = state();
+  std::lock_guard lock(s.mutex);
+  done_ = done;
+  const double now = now_s();
+  const bool innermost = !s.phases.empty() && s.phases.back() == this;
+  if (innermost && mode() == Mode::live && (now - s.last_draw_s >= kRedrawEvery || done_ >= total_)) {
+    s.last_draw_s = now;
+    draw_live(s, line());
+  }
+  if (innermost && s.last_plain_s && now - *s.last_plain_s >= plain_every()) {
+    s.last_plain_s = now;
+    plain_line(line());
+  }
+  maybe_write_status(s, now, std::min(kStatusEvery, plain_every()));
+}
+
+void before_log_line() {
+  auto& s = state();
+  s.mutex.lock();
+  if (!s.live.empty()) {
+    std::fputs("\r\033[K", stderr);
+    std::fflush(stderr);
+  }
+}
+
+void after_log_line() {
+  auto& s = state();
+  if (!s.live.empty()) {
+    std::fprintf(stderr, "%s\033[K", s.live.c_str());
+    std::fflush(stderr);
+  }
+  s.mutex.unlock();
+}
+
+}  // namespace ndrl::progress

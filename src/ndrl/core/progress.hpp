@@ -1,0 +1,127 @@
+// Progress of long phases (fits, GAN rounds, SAC loops, epochs, evaluations, sweeps) and of the
+// whole run: on a terminal one live line rewritten in place, elsewhere a plain log line at most
+// every 30 s, and the run's status.yaml, which `ndrl status RUN_DIR` reads from any shell.
+//
+// A phase is an object that lives while the phase runs:
+//   progress::Phase steps("epoch 3/20 env steps", 5000, "steps", progress::Share::run);
+//   for (...) steps.update(done);
+// A run (one RunDir) says how long it is in units (epochs, stages) with plan_run() and
+// unit_done(); its ETA is measured in this process, and is an estimate until one unit has
+// finished here (before that it extrapolates from the phase that shares its unit).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ndrl::progress {
+
+// ---- Arithmetic (independent of clocks and output, unit-tested) ----
+
+struct Estimate {
+  double rate = 0.0;            // units per second over `elapsed_s`
+  std::optional<double> eta_s;  // seconds to go at that rate; none while nothing advanced
+};
+// `advanced` units in `elapsed_s` seconds, `remaining` to go.
+Estimate estimate(double advanced, double remaining, double elapsed_s);
+// 42s, 3m 05s, 2h 14m, 3d 02h.
+std::string format_duration(double seconds);
+// 0.0123/s as "0.0123", 14.2, 1,234: three significant figures at least, no exponent.
+std::string format_rate(double per_second);
+
+// ---- Clock and console ----
+
+// Seconds on a monotonic clock. Tests install a fake one; {} restores the real one.
+void set_clock(std::function<double()> clock);
+double now_s();
+
+// live: a line redrawn in place on stderr (a terminal); plain: a log line at most every
+// kPlainEvery seconds (a log file, a Slurm task, CI); quiet: nothing on the console.
+// log.txt gets the plain lines in every mode.
+enum class Mode { live, plain, quiet };
+inline constexpr double kPlainEvery = 30.0;  // the default; NDRL_PROGRESS_EVERY=S sets another
+inline constexpr double kRedrawEvery = 0.2;
+inline constexpr double kStatusEvery = 10.0;
+// `--quiet`: quiet whatever stderr is. Otherwise live when stderr is a terminal, else plain.
+void set_quiet(bool quiet);
+// Reads NDRL_PROGRESS_EVERY (seconds between plain lines, > 0): BadInput naming it when it is
+// not a number > 0. main() calls it first.
+void configure_from_env();
+double plain_every();
+// Tests: force a mode (none: back to the rule above).
+void force_mode(std::optional<Mode> mode);
+Mode mode();
+
+// ---- The run ----
+
+// What `ndrl run` was given, for status.yaml (set before the run opens its directory).
+void set_config_name(const std::string& config_path);
+// RunDir::open: status.yaml in `dir` from now on, "running". `config_yaml` is the resolved
+// config (its experiment and seed keys are recorded).
+void begin_run(const std::filesystem::path& dir, const std::string& config_yaml);
+// The run's directory is closed: status.yaml says finished, or stopped when `finished` is false
+// (an error unwound the run).
+void end_run(const std::filesystem::path& dir, bool finished);
+// The run is `total` units long ("epoch", "stage"), `done` of them finished before this process.
+void plan_run(const std::string& unit, int total, int done);
+// `done` units are finished in all.
+void unit_done(int done);
+// A counter of the run for status.yaml and `ndrl status` (env_steps, last_eval_return, ...).
+void set_field(const std::string& key, double value);
+
+// A run made of stages (fits, SAC policies, cells): plans it with one unit a stage, those done
+// before this process counted, and counts off each stage this process finishes.
+class Stages {
+ public:
+  explicit Stages(const std::vector<bool>& done);
+  void finished() { unit_done(++done_); }
+
+ private:
+  int done_ = 0;
+};
+
+// The run's ETA as the live line says it: "" without a plan.
+std::string run_eta_text();
+
+// ---- A phase ----
+
+enum class Share { none, run };  // run: this phase's fraction is the fraction of the run's current unit
+
+class Phase {
+ public:
+  // `start` units were done before this process began the phase (a resumed fit): the rate
+  // counts from there.
+  Phase(std::string label, double total, std::string unit, Share share = Share::none, double start = 0.0);
+  ~Phase();
+  Phase(const Phase&) = delete;
+  Phase& operator=(const Phase&) = delete;
+
+  // `done` of `total` units so far.
+  void update(double done);
+  void advance(double by = 1.0) { update(done_ + by); }
+  // The text of the line: "label: done/total unit (pct%), rate unit/s, elapsed, ETA; run ETA".
+  std::string line() const;
+  const std::string& label() const { return label_; }
+  const std::string& unit() const { return unit_; }
+  double done() const { return done_; }
+  double total() const { return total_; }
+  Share share() const { return share_; }
+  double fraction() const;
+  Estimate estimate_now() const;
+
+ private:
+  std::string label_, unit_;
+  double total_;
+  Share share_;
+  double start_done_, start_s_;
+  double done_;
+};
+
+// The console sink calls these around every log line, so a live line is cleared first and
+// drawn again after it.
+void before_log_line();
+void after_log_line();
+
+}  // namespace ndrl::progress

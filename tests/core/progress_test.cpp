@@ -1,0 +1,172 @@
+// The progress line's arithmetic and text against a fake clock, the run's ETA, and the
+// status.yaml that `ndrl status` reads.
+#include "ndrl/core/progress.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+
+#include "ndrl/core/run_dir.hpp"
+#include "ndrl/core/run_status.hpp"
+
+namespace ndrl::progress {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A clock the test moves by hand; the console is quiet, so nothing is drawn.
+class FakeClock : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    set_clock([this] { return t; });
+    force_mode(Mode::quiet);
+  }
+  void TearDown() override {
+    set_clock({});
+    force_mode(std::nullopt);
+  }
+  double t = 1000.0;
+};
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(ProgressArithmetic, RateAndEta) {
+  const auto e = estimate(25, 75, 10);
+  EXPECT_DOUBLE_EQ(e.rate, 2.5);
+  ASSERT_TRUE(e.eta_s);
+  EXPECT_DOUBLE_EQ(*e.eta_s, 30.0);
+  EXPECT_FALSE(estimate(0, 100, 10).eta_s) << "nothing advanced: no rate to extrapolate";
+  EXPECT_FALSE(estimate(5, 100, 0).eta_s);
+  EXPECT_DOUBLE_EQ(*estimate(10, -3, 5).eta_s, 0.0) << "past the total: nothing left";
+}
+
+TEST(ProgressArithmetic, Durations) {
+  EXPECT_EQ(format_duration(0), "0s");
+  EXPECT_EQ(format_duration(42.4), "42s");
+  EXPECT_EQ(format_duration(185), "3m 05s");
+  EXPECT_EQ(format_duration(2 * 3600 + 14 * 60 + 59), "2h 14m");
+  EXPECT_EQ(format_duration(3 * 86400 + 2 * 3600), "3d 02h");
+  EXPECT_EQ(format_duration(-1), "?");
+  EXPECT_EQ(format_rate(14.24), "14.2");
+  EXPECT_EQ(format_rate(2.5), "2.50");
+  EXPECT_EQ(format_rate(0.0123), "0.0123");
+  EXPECT_EQ(format_rate(1234.4), "1234");
+}
+
+TEST_F(FakeClock, PhaseLineCountsFromItsStart) {
+  Phase phase("ode fit", 100, "epochs");
+  EXPECT_TRUE(contains(phase.line(), "ode fit: 0/100 epochs (0%)")) << phase.line();
+  EXPECT_TRUE(contains(phase.line(), "ETA ?")) << "no rate before any advance: " << phase.line();
+  t += 10;
+  phase.update(25);
+  const std::string line = phase.line();
+  EXPECT_TRUE(contains(line, "25/100 epochs (25%)")) << line;
+  EXPECT_TRUE(contains(line, "2.50 epochs/s")) << line;
+  EXPECT_TRUE(contains(line, "elapsed 10s")) << line;
+  EXPECT_TRUE(contains(line, "ETA 30s")) << line;
+  t += 5;  // no update: the rate falls as time passes
+  EXPECT_TRUE(contains(phase.line(), "1.67 epochs/s")) << phase.line();
+  EXPECT_TRUE(contains(phase.line(), "ETA 45s")) << phase.line();
+}
+
+TEST_F(FakeClock, ResumedPhaseRateCountsOnlyThisProcess) {
+  Phase phase("ode fit", 200, "epochs", Share::none, 150);
+  t += 20;
+  phase.update(160);  // 10 epochs in 20 s, 40 to go
+  EXPECT_TRUE(contains(phase.line(), "0.500 epochs/s")) << phase.line();
+  EXPECT_TRUE(contains(phase.line(), "ETA 1m 20s")) << phase.line();
+}
+
+class RunEtaTest : public FakeClock {
+ protected:
+  void SetUp() override {
+    FakeClock::SetUp();
+    dir = fs::temp_directory_path() / ("ndrl-progress-test-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override {
+    fs::remove_all(dir);
+    FakeClock::TearDown();
+  }
+  YAML::Node status() const { return YAML::LoadFile((dir / "status.yaml").string()); }
+  fs::path dir;
+};
+
+TEST_F(RunEtaTest, EstimateUntilOneUnitHasFinished) {
+  begin_run(dir, "experiment: mujoco-planning\nseed: 7\n");
+  plan_run("epoch", 4, 0);
+  {
+    Phase steps("epoch 1/4 env steps", 100, "steps", Share::run);
+    t += 10;
+    steps.update(50);  // half an epoch in 10 s: 3.5 epochs to go at 0.05 a second
+    EXPECT_TRUE(contains(steps.line(), "run: epoch 1/4, ETA 1m 10s (estimate until one epoch has finished)"))
+        << steps.line();
+    t += 10;
+    steps.update(100);
+  }
+  unit_done(1);  // one epoch in 20 s; 3 to go
+  EXPECT_EQ(run_eta_text(), "run: epoch 2/4, ETA 1m 00s");
+  const auto s = status();
+  EXPECT_EQ(s["experiment"].as<std::string>(), "mujoco-planning");
+  EXPECT_EQ(s["seed"].as<std::string>(), "7");
+  EXPECT_EQ(s["state"].as<std::string>(), "running");
+  EXPECT_DOUBLE_EQ(s["run_eta_s"].as<double>(), 60.0);
+  EXPECT_FALSE(s["run_eta_estimate"].as<bool>());
+  set_field("env_steps", 100);
+  end_run(dir, true);
+  EXPECT_EQ(status()["state"].as<std::string>(), "finished");
+  EXPECT_EQ(status()["env_steps"].as<double>(), 100);
+  EXPECT_EQ(run_eta_text(), "") << "no run after its end";
+}
+
+TEST_F(RunEtaTest, ResumedRunCountsTheUnitsOfThisProcess) {
+  begin_run(dir, "experiment: x\n");
+  plan_run("epoch", 10, 6);  // 6 done before this process
+  t += 30;
+  unit_done(7);  // one epoch in 30 s here; 3 to go
+  EXPECT_EQ(run_eta_text(), "run: epoch 8/10, ETA 1m 30s");
+  end_run(dir, false);
+  EXPECT_EQ(status()["state"].as<std::string>(), "stopped");
+}
+
+TEST_F(RunEtaTest, StagesCountTheOnesDoneBefore) {
+  begin_run(dir, "experiment: x\n");
+  {
+    Stages stages({true, false, false});  // the first stage was done by an earlier process
+    t += 40;
+    stages.finished();  // the second, in 40 s here
+    EXPECT_EQ(run_eta_text(), "run: stage 3/3, ETA 40s");
+  }
+  end_run(dir, true);
+}
+
+// The run directory's lock: held while its RunDir lives, seen from this process and another,
+// and not lost when this process looks at it (closing a descriptor of the lock file).
+TEST_F(RunEtaTest, RunDirLockAndStatusStates) {
+  const fs::path run = dir / "run";
+  {
+    const RunDir d = RunDir::open(run, "experiment: x\nseed: 1\n");
+    EXPECT_TRUE(fs::exists(run / kRunLockFile));
+    EXPECT_EQ(read_run_report(run).said_state, "running");
+    EXPECT_TRUE(run_dir_locked(run));
+    EXPECT_EQ(read_run_report(run).state, RunState::running);
+    EXPECT_EQ(read_run_report(run).pid, static_cast<long>(::getpid()));
+    const pid_t child = ::fork();
+    if (child == 0) _exit(run_dir_locked(run) ? 0 : 1);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "another process sees this one holding the lock";
+  }
+  EXPECT_FALSE(run_dir_locked(run));
+  const RunReport finished = read_run_report(run);
+  EXPECT_EQ(finished.state, RunState::finished);
+  EXPECT_EQ(finished.seed, "1");
+  EXPECT_THROW(read_run_report(dir / "nothing"), std::exception);
+}
+
+}  // namespace
+}  // namespace ndrl::progress
