@@ -32,11 +32,13 @@ def main():
     curves = defaultdict(lambda: defaultdict(list))
     efficiency = defaultdict(list)  # (setting, model, train transitions) -> [per-seed raw MSEs]
     runs_of = defaultdict(int)  # setting -> runs (seeds)
+    episodes = set()  # evaluation episodes per cell
     for run in args.run_dirs:
         rows = read_csv(os.path.join(run, "adaptation.csv"))
         run_settings = {r["setting"] for r in rows}  # one per run
         for r in rows:
             curves[(r["setting"], r["policy"])][float(r["pole_length"])].append(float(r["mean_return"]))
+            episodes.add(int(float(r["episodes"])))
         for setting in run_settings:
             runs_of[setting] += 1
         path = os.path.join(run, "data_efficiency.csv")
@@ -46,24 +48,36 @@ def main():
                     float(r["val_mse_raw"]))
 
     settings = sorted({s for s, _ in curves})
-    fig, axes = plt.subplots(1, len(settings), figsize=(6.2 * len(settings), 3.8), squeeze=False)
+    fig, axes = plt.subplots(1, len(settings), figsize=(6.2 * len(settings), 4.4), squeeze=False)
     for ax, setting in zip(axes[0], settings):
-        for policy in NAMES:
-            if (setting, policy) not in curves:
-                continue
+        present = [p for p in NAMES if (setting, p) in curves]
+        step = min(np.diff(sorted({L for p in present for L in curves[(setting, p)]})), default=0.2)
+        for k, policy in enumerate(present):
             by_length = curves[(setting, policy)]
-            lengths = sorted(by_length)
+            lengths = np.array(sorted(by_length))
             mean = np.array([np.mean(by_length[L]) for L in lengths])
             std = np.array([np.std(by_length[L]) for L in lengths])
-            ax.plot(lengths, mean, marker="o", ms=3, color=COLORS[policy], label=NAMES[policy])
-            # +-1 std over seeds, clipped to the returns an episode can have (0 to the cap)
-            ax.fill_between(lengths, np.maximum(mean - std, 0), np.minimum(mean + std, 500),
-                            color=COLORS[policy], alpha=0.2)
+            # +-1 std over seeds as error bars, clipped to the returns an episode can have (0 to
+            # the cap), each policy a little to the side so that overlapping ones stay apart
+            # (filled bands of five policies hid one another).
+            shift = (k - (len(present) - 1) / 2) * 0.12 * step
+            low, high = mean - np.maximum(mean - std, 0), np.minimum(mean + std, 500) - mean
+            ax.errorbar(lengths + shift, mean, yerr=[low, high], marker="o", ms=3, lw=1.3, elinewidth=0.9, capsize=2,
+                        color=COLORS[policy], label=NAMES[policy])
         ax.set_xlabel("target pole length L (source L = 1)")
-        ax.set_ylabel("mean return (cap 500)")
+        ax.set_ylabel(f"mean return over {next(iter(episodes)):,} episodes (cap 500)" if len(episodes) == 1
+                      else "mean return (cap 500)")
         ax.set_ylim(0, 520)
-        ax.set_title(f"{setting} CartPole, {runs_of[setting]} seed(s)")
-        ax.legend(fontsize=8)
+        ax.set_title(f"{setting} CartPole, {runs_of[setting]} seed(s): mean ± std over seeds")
+        ax.grid(alpha=0.3, lw=0.5)
+    legend = {}  # every policy once, in NAMES's order, below the panels, off the data
+    for ax in axes[0]:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            legend.setdefault(lab, h)
+    order = [NAMES[p] for p in NAMES if NAMES[p] in legend]
+    handles, labels = [legend[lab] for lab in order], order
+    fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     save(fig, args.out, "adaptation")
 
     eff_settings = sorted({k[0] for k in efficiency})

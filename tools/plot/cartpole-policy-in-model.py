@@ -38,7 +38,7 @@ def main():
     ax.set_xlabel("return in the real stochastic CartPole")
     ax.set_ylabel("density")
     ax.set_title(f"SAC policies, {len(args.run_dirs)} seed(s)")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper center")  # off the spike at the 500 cap
     save(fig, args.out, "returns")
 
     fig, ax = plt.subplots(figsize=(5, 3.2))

@@ -11,7 +11,7 @@ import os
 
 import numpy as np
 
-from common import Claims, parse_args, plt, read_csv, save
+from common import Claims, parse_args, plt, read_csv, run_seed, save
 
 COLORS = {"real": "black", "ode": "tab:blue", "sde": "tab:orange", "ens": "tab:green"}
 
@@ -39,6 +39,8 @@ def main():
     match = read_csv(os.path.join(args.run_dirs[0], "distribution_match.csv"))
     t_indices = sorted({int(r["t_index"]) for r in match})
     models = [m for m in ("ode", "sde", "ens") if m in paths]
+    name = {"real": "real", "ode": "N-ODE", "sde": "N-SDE", "ens": "ensemble"}
+    seed = run_seed(args.run_dirs[0])  # the marginals and paths are the first run's
     T = paths["real"].shape[1]
     dt = 0.02
     for d, label in enumerate(labels):
@@ -49,11 +51,14 @@ def main():
             for s, v in zip(["real"] + models, values):
                 # Outlined steps, the real marginal in black and thicker: overlaps stay readable.
                 ax.hist(v, bins=bins, density=True, histtype="step", lw=2.0 if s == "real" else 1.3, color=COLORS[s],
-                        label="real" if s == "real" else f"N-{s.upper()}" if s != "ens" else "ensemble")
+                        label=name[s])
             ax.set_title(f"T = {t + 1} ({100 * t / (T - 1):.0f}%)")
             ax.set_xlabel(f"{label} (standardised)")
         np.atleast_1d(axes)[0].set_ylabel("density")
         np.atleast_1d(axes)[0].legend(fontsize=8)
+        fig.suptitle(f"{label}: marginals of {paths['real'].shape[0]} windows from the same start states, seed {seed}",
+                     fontsize=10)
+        fig.tight_layout()
         save(fig, args.out, f"hist_{label}")
 
         fig, axes = plt.subplots(1, len(models), figsize=(5 * len(models), 3.2), sharey=True)
@@ -64,8 +69,8 @@ def main():
                 ax.plot(time, paths["real"][w, :, d], color=COLORS["real"], alpha=0.35, lw=0.8,
                         label="real" if w == 0 else None)
                 ax.plot(time, paths[m][w, :, d], color=COLORS[m], alpha=0.5, lw=0.8,
-                        label=f"N-{m.upper()}" if w == 0 else None)
-            ax.set_title(f"{label}: real vs N-{m.upper()} ({n} paths)")
+                        label=name[m] if w == 0 else None)
+            ax.set_title(f"{label}: real vs {name[m]} ({n} paths, seed {seed})")
             ax.set_xlabel("t (s)")
             ax.legend(fontsize=8)
         save(fig, args.out, f"paths_{label}")
@@ -74,7 +79,7 @@ def main():
     per_seed = [read_csv(os.path.join(r, "distribution_match.csv")) for r in args.run_dirs]
     fig, axes = plt.subplots(1, len(labels), figsize=(3.4 * len(labels), 2.8))
     for ax, (d, label) in zip(np.atleast_1d(axes), enumerate(labels)):
-        for m in models:
+        for k, m in enumerate(models):
             rows = [[r for r in rs if r["model"] == m and int(r["dim"]) == d] for rs in per_seed]
             frac = np.array([float(r["time_fraction"]) for r in rows[0]])
             w1 = np.array([[float(r["w1"]) for r in rs] for rs in rows])
@@ -82,11 +87,13 @@ def main():
             if len(per_seed) == 1:
                 low = np.maximum(0, mean - np.array([float(r["w1_low"]) for r in rows[0]]))
                 high = np.maximum(0, np.array([float(r["w1_high"]) for r in rows[0]]) - mean)
-                ax.errorbar(frac, mean, yerr=[low, high], color=COLORS[m], marker="o", capsize=3, label=f"N-{m.upper()}")
-            else:
-                ax.plot(frac, mean, color=COLORS[m], marker="o", label=f"N-{m.upper()}")
-                ax.fill_between(frac, mean - w1.std(0), mean + w1.std(0), color=COLORS[m], alpha=0.2)
-        ax.set_title(label)
+                ax.errorbar(frac, mean, yerr=[low, high], color=COLORS[m], marker="o", capsize=3, label=name[m])
+            else:  # +-1 std over seeds as bars, each model a little to the side (bands hid one another)
+                shift = (k - (len(models) - 1) / 2) * 0.012
+                ax.errorbar(frac + shift, mean, yerr=w1.std(0), color=COLORS[m], marker="o", ms=3, capsize=2,
+                            elinewidth=0.9, label=name[m])
+        ax.set_title(f"{label}, " + (f"seed {run_seed(args.run_dirs[0])}, 95% bootstrap" if len(per_seed) == 1
+                                      else f"{len(per_seed)} seeds, mean ± std"), fontsize=9)
         ax.set_xlabel("fraction of the window")
     np.atleast_1d(axes)[0].set_ylabel("W1 to the real marginal")
     np.atleast_1d(axes)[0].legend(fontsize=8)

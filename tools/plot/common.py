@@ -37,6 +37,18 @@ def parse_args(description, needs, may_lack=None):
     return args
 
 
+def run_seed(run_dir):
+    """The seed in a run directory's config.yaml, as written there ("?" without one)."""
+    try:
+        with open(os.path.join(run_dir, "config.yaml")) as f:
+            for line in f:
+                if line.startswith("seed:"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return "?"
+
+
 def read_csv(path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))

@@ -476,7 +476,7 @@ def draw_predictions(groups, out):
             for j, frac in enumerate(fractions):
                 ax = axes[i][j]
                 at = np.array([abs(float(r["fraction"]) - frac) < 1e-9 for r in rows])
-                ax.scatter(pcs[at & real, 0], pcs[at & real, 1], s=7, alpha=0.5, color="0.45", label="real", lw=0)
+                ax.scatter(pcs[at & real, 0], pcs[at & real, 1], s=6, alpha=0.6, color="black", label="real", lw=0)  # the real one in black, as everywhere
                 ax.scatter(pcs[at & ~real, 0], pcs[at & ~real, 1], s=7, alpha=0.55, color=COLORS[method],
                            label=NAMES[method], lw=0)
                 e = [en[frac] for en in energies if frac in en]
