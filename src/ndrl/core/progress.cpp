@@ -142,13 +142,14 @@ std::optional<RunEta> run_eta(const State& s, double now) {
   return eta;
 }
 
-std::string run_eta_text(const State& s, double now) {
+// `brief`: the live line's form, which must fit a terminal row ("(estimate)" for the full note).
+std::string run_eta_text(const State& s, double now, bool brief = false) {
   const auto eta = run_eta(s, now);
   if (!eta) return "";
   const RunTrack& r = s.runs.back();
   std::string text = fmt::format("run: {} {}/{}, ETA {}", r.unit, std::min(r.done + 1, r.total), r.total,
                                  eta->e.eta_s ? format_duration(*eta->e.eta_s) : "?");
-  if (eta->estimate) text += " (estimate until one " + r.unit + " has finished)";
+  if (eta->estimate) text += brief ? " (estimate)" : " (estimate until one " + r.unit + " has finished)";
   return text;
 }
 
@@ -359,7 +360,7 @@ double Phase::fraction() const { return total_ > 0 ? std::clamp(done_ / total_, 
 
 Estimate Phase::estimate_now() const { return estimate(done_ - start_done_, total_ - done_, now_s() - start_s_); }
 
-std::string Phase::line() const {
+std::string Phase::line(bool brief) const {
   auto& s = state();
   std::lock_guard lock(s.mutex);
   const double now = now_s();
@@ -369,7 +370,7 @@ std::string Phase::line() const {
   text += e.eta_s ? fmt::format("{} {}/s", format_rate(e.rate), unit_) : "rate ?";
   text += fmt::format(", elapsed {}, ETA {}", format_duration(now - start_s_),
                       e.eta_s ? format_duration(*e.eta_s) : "?");
-  const std::string run = run_eta_text(s, now);
+  const std::string run = run_eta_text(s, now, brief);
   if (!run.empty()) text += "; " + run;
   return text;
 }
@@ -382,7 +383,7 @@ void Phase::update(double done) {
   const bool innermost = !s.phases.empty() && s.phases.back() == this;
   if (innermost && mode() == Mode::live && (now - s.last_draw_s >= kRedrawEvery || done_ >= total_)) {
     s.last_draw_s = now;
-    draw_live(s, line());
+    draw_live(s, line(/*brief=*/true));
   }
   if (innermost && s.last_plain_s && now - *s.last_plain_s >= plain_every()) {
     s.last_plain_s = now;

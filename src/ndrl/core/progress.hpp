@@ -101,8 +101,9 @@ class Phase {
   // `done` of `total` units so far.
   void update(double done);
   void advance(double by = 1.0) { update(done_ + by); }
-  // The text of the line: "label: done/total unit (pct%), rate unit/s, elapsed, ETA; run ETA".
-  std::string line() const;
+  // The text of the line: "label: done/total unit (pct%), rate unit/s, elapsed, ETA; run ETA";
+  // `brief` (the live line) says "(estimate)" where the plain line explains it.
+  std::string line(bool brief = false) const;
   const std::string& label() const { return label_; }
   const std::string& unit() const { return unit_; }
   double done() const { return done_; }

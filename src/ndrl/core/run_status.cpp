@@ -190,7 +190,7 @@ int print_run_status(const fs::path& dir) {
   std::string at;
   if (!r.run_unit.empty() && r.run_total > 0) {
     const double done = r.state == RunState::finished ? r.run_total : r.run_done;
-    at = fmt::format("{} {}/{} done", r.run_unit, count(std::floor(done + 1e-9)), count(r.run_total));
+    at = fmt::format("{}/{} {}s done", count(std::floor(done + 1e-9)), count(r.run_total), r.run_unit);
   }
   if (r.env_steps) at += (at.empty() ? "" : ", ") + count(*r.env_steps) + " env steps";
   if (r.state != RunState::finished && !r.phase.empty())
@@ -208,7 +208,7 @@ int print_run_status(const fs::path& dir) {
     if (const auto run = r.run_eta_at(now))
       eta += (eta.empty() ? "" : ", ") + std::string("run ") + progress::format_duration(*run) +
              (r.run_eta_estimate ? " (an estimate until one " + r.run_unit + " has finished)" : "");
-    std::printf("ETA         %s (as of %s ago)\n", eta.empty() ? "not known yet" : eta.c_str(),
+    std::printf("ETA         %s; as of %s ago\n", eta.empty() ? "not known yet" : eta.c_str(),
                 progress::format_duration(static_cast<double>(now - r.updated_unix)).c_str());
   } else if (r.state == RunState::finished) {
     std::printf("finished    %s (started %s)\n", r.updated_utc.c_str(), r.started_utc.c_str());
