@@ -45,12 +45,15 @@ find_library(DNNL_LIBRARY dnnl REQUIRED)
 
 set(NDRL_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 
-# The commit every run directory records (provenance.csv); "-dirty" when the tree had changes.
-execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} describe --always --dirty --abbrev=12
-                OUTPUT_VARIABLE NDRL_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_rc)
-if(NOT git_rc EQUAL 0 OR NDRL_GIT_COMMIT STREQUAL "")
-  set(NDRL_GIT_COMMIT "unknown")
-endif()
+# The commit every run directory records (provenance.csv; "-dirty" when the tree had changes),
+# found at each build: a tiny library whose one source the ndrl_commit target rewrites when the
+# commit changes (cmake/git_commit.cmake).
+set(NDRL_COMMIT_SOURCE ${CMAKE_BINARY_DIR}/generated/ndrl_commit.cpp)
+add_custom_target(ndrl_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${NDRL_COMMIT_SOURCE} -P ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${NDRL_COMMIT_SOURCE}
+  COMMENT "git describe of the source tree"
+  VERBATIM)
 
 # The Python extension: Debian's /usr/bin/python3 (another python3 may come first on PATH), its
 # torch (python3-torch, the same LibTorch as libtorch-dev) and pybind11. The static libraries

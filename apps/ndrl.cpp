@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "ndrl/core/build_info.hpp"
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/files.hpp"
@@ -391,7 +392,7 @@ int main(int argc, char** argv) {
     if (*status_cmd) return print_run_status(status_dir);
     const int threads = resolve_threads(threads_setting);
     configure_runtime(threads);
-    set_provenance({NDRL_GIT_COMMIT, gemm::backend().name, torch_cpu_capability(), threads});
+    set_provenance({build_commit(), gemm::backend().name, torch_cpu_capability(), threads});
     if (*envs_cmd) return cmd_envs();
     if (*rollout_cmd) return cmd_rollout(rollout);
     if (*doctor_cmd) return cmd_doctor(threads);

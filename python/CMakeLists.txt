@@ -6,7 +6,6 @@ pybind11_add_module(_ndrl MODULE module.cpp)
 target_link_libraries(_ndrl PRIVATE ndrl_plot ndrl_torch ndrl_sweep ${NDRL_TORCH_PYTHON_LIBRARY})
 target_include_directories(_ndrl PRIVATE ${CMAKE_SOURCE_DIR}/apps)
 target_compile_options(_ndrl PRIVATE ${NDRL_WARNINGS})
-target_compile_definitions(_ndrl PRIVATE NDRL_GIT_COMMIT="${NDRL_GIT_COMMIT}")
 set_target_properties(_ndrl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${NDRL_PYTHON_BUILD_DIR}/ndrl)
 add_dependencies(_ndrl ndrl_data)
 

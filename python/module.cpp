@@ -25,6 +25,7 @@
 
 #include "ndrl/agents/mpc_planner.hpp"
 #include "ndrl/agents/sac.hpp"
+#include "ndrl/core/build_info.hpp"
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/gemm.hpp"
@@ -138,7 +139,7 @@ std::string gemm_in_use() {
 
 // Every run directory records what produced it (provenance.csv), as the CLI's do.
 void set_run_provenance() {
-  set_provenance({NDRL_GIT_COMMIT, gemm_in_use(), torch_cpu_capability(), torch_threads()});
+  set_provenance({build_commit(), gemm_in_use(), torch_cpu_capability(), torch_threads()});
 }
 
 // ---- interrupts ----------------------------------------------------------------------------

@@ -16,7 +16,10 @@ add_library(ndrl_core STATIC
   ndrl/core/rng.cpp
   ndrl/core/run_status.cpp
   ndrl/core/stats.cpp
-  ndrl/core/run_dir.cpp)
+  ndrl/core/run_dir.cpp
+  ${NDRL_COMMIT_SOURCE})  # ndrl::build_commit(), written at each build by the ndrl_commit target
+set_source_files_properties(${NDRL_COMMIT_SOURCE} PROPERTIES GENERATED TRUE)
+add_dependencies(ndrl_core ndrl_commit)
 target_include_directories(ndrl_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(ndrl_core PUBLIC yaml-cpp spdlog::spdlog fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(ndrl_core PRIVATE ${NDRL_WARNINGS})
