@@ -57,20 +57,44 @@ def draw_curves(rows, out_dir):
         else:  # return (a learning curve): a panel per env setting, a line per method
             panel, line = panel_and_line(group)
         figures.setdefault(figure, OrderedDict()).setdefault(panel, OrderedDict()).setdefault(line, []).append(
-            (float(r["x"]), float(r["mean"]), float(r["std"])))
+            (float(r["x"]), float(r["mean"]), float(r["std"]), int(float(r["n_seeds"]))))
     for figure, panels in figures.items():
-        fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.2), squeeze=False)
+        learning_curve = "/" not in figure and figure == "return" and not any(
+            r["metric"].startswith("return/") for r in rows)
+        fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.4), squeeze=False)
         for ax, (panel, lines) in zip(axes[0], panels.items()):
-            for line, points in lines.items():
-                x, mean, std = (np.array(v) for v in zip(*sorted(points)))
-                ax.plot(x, mean, marker="o", ms=3, label=line)
-                ax.fill_between(x, mean - std, mean + std, alpha=0.2)
-            ax.set_title(panel)
+            xs = sorted({p[0] for points in lines.values() for p in points})
+            step = min(np.diff(xs), default=1.0) if len(xs) > 1 else 1.0
+            seeds = sorted({p[3] for points in lines.values() for p in points})
+            for k, (line, points) in enumerate(lines.items()):
+                x, mean, std, _ = (np.array(v) for v in zip(*sorted(points)))
+                if learning_curve:  # many points: the usual mean line with a light band
+                    ax.plot(x, mean, lw=1.3, label=line)
+                    ax.fill_between(x, mean - std, mean + std, alpha=0.12, lw=0)
+                else:  # error bars, each line a little to the side (bands hid one another)
+                    shift = (k - (len(lines) - 1) / 2) * 0.1 * step
+                    ax.errorbar(x + shift, mean, yerr=std, marker="o", ms=3, lw=1.2, elinewidth=0.8, capsize=2,
+                                label=line)
+            n = f"{seeds[0]} seed(s)" if len(seeds) == 1 else f"{seeds[0]}-{seeds[-1]} seeds"
+            ax.set_title(f"{panel} ({n})" if panel else n, fontsize=9)
             ax.set_ylabel(figure)
+            ax.set_xlabel(x_label(figure, learning_curve))
+            ax.grid(alpha=0.3, lw=0.5)
             ax.legend(fontsize=7)
         fig.tight_layout()
         fig.suptitle(f"{figure}: mean +- std across seeds", fontsize=9, y=1.03)  # above the panel titles
         save(fig, out_dir, "curve_" + figure.replace("/", "_"))
+
+
+def x_label(figure, learning_curve):
+    """The x axis of a curve figure, by the experiment's metric (see aggregate.cpp)."""
+    if learning_curve:
+        return "env steps"
+    if figure in ("w1", "energy"):
+        return "fraction of the window"
+    if figure == "return":
+        return "target pole length L"
+    return "x"
 
 
 def draw_iqm(rows, curve_metrics, out_dir):
