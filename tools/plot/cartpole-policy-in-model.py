@@ -49,6 +49,7 @@ def main():
     ax.set_xticks(range(len(policies)))
     ax.set_xticklabels([NAMES[p] for p in policies], fontsize=8)
     ax.set_ylabel("mean real-env return per seed")
+    ax.set_title(f"SAC policies, {len(args.run_dirs)} seed(s): each seed, mean ± std", fontsize=10)
     save(fig, args.out, "returns_by_seed")
     check_claims(args, returns, pooled, per_seed)
 

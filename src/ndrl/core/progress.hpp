@@ -101,6 +101,8 @@ class Phase {
   // `done` of `total` units so far.
   void update(double done);
   void advance(double by = 1.0) { update(done_ + by); }
+  // A total learnt on the way (a sweep learns how far its resumed cells had got).
+  void retotal(double total) { total_ = total; }
   // The text of the line: "label: done/total unit (pct%), rate unit/s, elapsed, ETA; run ETA";
   // `brief` (the live line) says "(estimate)" where the plain line explains it.
   std::string line(bool brief = false) const;
