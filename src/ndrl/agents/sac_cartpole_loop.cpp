@@ -42,7 +42,9 @@ void summarise(PolicyEvaluation& e) {
 
 PolicyEvaluation evaluate_policy(Sac& agent, envs::Env& env, int episodes, int max_steps) {
   PolicyEvaluation e;
+  progress::Phase bar("evaluation", episodes, "episodes");
   for (int i = 0; i < episodes; ++i) {
+    bar.update(i);
     auto obs = env.reset();
     double ret = 0.0;
     int len = 0;

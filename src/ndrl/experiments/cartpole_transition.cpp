@@ -124,6 +124,8 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
     return std::vector<double>(v.data_ptr<double>(), v.data_ptr<double>() + v.numel());
   };
   std::string match = "model,dim,label,t_index,time_fraction,w1,w1_low,w1_high,w1_bootstrap_bias,energy,energy_low,energy_high\n";
+  progress::Phase bar("distribution match (bootstrap)",
+                      static_cast<double>((paths.size() - 1) * spec.obs_dim * c.time_indices.size()), "marginals");
   for (std::size_t m = 1; m < paths.size(); ++m) {
     for (int d = 0; d < spec.obs_dim; ++d) {
       for (int t : c.time_indices) {
@@ -135,6 +137,7 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
                          en.high);
         log->info("{} {:<9} t={:>2}: W1 {:.4f} [{:.4f}, {:.4f}]  energy {:.4f}", paths[m].first,
                   spec.obs_labels[static_cast<std::size_t>(d)], t, w1.estimate, w1.low, w1.high, en.estimate);
+        bar.advance();
       }
     }
   }
