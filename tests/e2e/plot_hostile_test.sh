@@ -50,8 +50,11 @@ expect_bad_input() {  # expect_bad_input "needle" args...
   fi
 }
 cases="$tmp/cases"
-mkdir -p "$cases/unfinished" "$cases/corrupt" "$cases/not-a-run" "$cases/bad-experiment" "$cases/readonly"
+mkdir -p "$cases/unfinished" "$cases/header-only" "$cases/corrupt" "$cases/not-a-run" "$cases/bad-experiment" "$cases/readonly"
 cp "$hostile/config.yaml" "$cases/unfinished/"
+# A run whose result files hold only their headers (killed between writing them and any row).
+cp "$hostile/config.yaml" "$cases/header-only/"
+for f in paths.csv distribution_match.csv; do head -1 "$hostile/$f" >"$cases/header-only/$f"; done
 printf 'experiment: [cartpole-transition\nseed: 0\n' >"$cases/corrupt/config.yaml"
 printf 'experiment: ../../../../tmp/evil\n' >"$cases/bad-experiment/config.yaml"
 touch "$cases/a-file"
@@ -60,6 +63,8 @@ snapshot() { find "$tmp" -path "$logs" -prune -o -print | sort; }
 snapshot >"$logs/before"
 
 expect_bad_input "'$cases/unfinished' has no paths.csv yet (the run has not finished)" plot "$cases/unfinished"
+expect_bad_input "'$cases/header-only' has no rows in paths.csv yet (only its header; the run has not finished)" \
+  plot "$cases/header-only"
 expect_bad_input "'$cases/corrupt/config.yaml'" plot "$cases/corrupt"
 expect_bad_input "experiment '../../../../tmp/evil' must be one of" plot "$cases/bad-experiment"
 expect_bad_input "'$cases/not-a-run' is not a run directory (no config.yaml)" plot "$cases/not-a-run"

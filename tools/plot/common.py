@@ -22,9 +22,13 @@ def parse_args(description, needs, may_lack=None):
     args = parser.parse_args()
     args.given, kept = list(args.run_dirs), []
     for run in args.run_dirs:
-        lacking = [name for name in needs if not os.path.isfile(os.path.join(run, name))]
+        lacking = [name for name in needs if not has_rows(os.path.join(run, name))]
         if lacking and not (may_lack and may_lack(run)):
-            print(f"ndrl: plot: '{run}' has no {lacking[0]} yet (the run has not finished)", file=sys.stderr)
+            if os.path.isfile(os.path.join(run, lacking[0])):
+                print(f"ndrl: plot: '{run}' has no rows in {lacking[0]} yet (only its header; the run has not finished)",
+                      file=sys.stderr)
+            else:
+                print(f"ndrl: plot: '{run}' has no {lacking[0]} yet (the run has not finished)", file=sys.stderr)
             sys.exit(2)
         if not lacking:
             kept.append(run)
@@ -35,6 +39,15 @@ def parse_args(description, needs, may_lack=None):
     args.out = args.out or os.path.join(args.run_dirs[0], "figures")
     os.makedirs(args.out, exist_ok=True)
     return args
+
+
+def has_rows(path):
+    """Whether the CSV at `path` exists and holds a row below its header."""
+    try:
+        with open(path) as f:
+            return sum(1 for line in f if line.strip() and not line.startswith("#")) > 1
+    except OSError:
+        return False
 
 
 def run_seed(run_dir):
