@@ -55,6 +55,11 @@ for d in "$tmp/empty" "$tmp/missing"; do
   [ "$(wc -l <"$tmp/e.err")" -eq 1 ] && [ ! -s "$tmp/e.out" ] || fail "status of $d: not one line: $(cat "$tmp/e.err" "$tmp/e.out")"
 done
 
+# status: a sweep directory points to `ndrl sweep status`.
+mkdir "$tmp/sweep" && touch "$tmp/sweep/sweep.yaml"
+"$ndrl" status "$tmp/sweep" >"$tmp/e.out" 2>"$tmp/e.err"; rc=$?
+[ "$rc" -eq 2 ] && grep -q "is a sweep directory: \`ndrl sweep status" "$tmp/e.err" || fail "status of a sweep directory: exit $rc: $(cat "$tmp/e.err")"
+
 # status: running, then killed.
 # shellcheck disable=SC2086
 "$ndrl" --threads 1 run "$cfg" $small wgan.iterations=10000000 --out "$tmp/long" >"$tmp/long.log" 2>&1 &

@@ -97,6 +97,9 @@ RunReport read_run_report(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
     throw BadInput("status: '" + dir.string() + "' is not a directory (give a run directory, e.g. runs/hopper-sde-0)");
+  if (!fs::exists(dir / "config.yaml") && fs::exists(dir / "sweep.yaml"))
+    throw BadInput("status: '" + dir.string() + "' is a sweep directory: `ndrl sweep status " + dir.string() +
+                   "` shows its cells (and `ndrl status` one cell's directory)");
   if (!fs::exists(dir / "config.yaml"))
     throw BadInput("status: '" + dir.string() + "' holds no run (no config.yaml): nothing has been run there");
   RunReport r;
