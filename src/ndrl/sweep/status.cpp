@@ -40,18 +40,20 @@ std::string last_log_message(const fs::path& cell_dir) {
   return line;
 }
 
-// A running cell's ETA from its run's status.yaml (`ndrl status`): "ETA 1h 52m (estimate)", or ""
-// when its run has not said yet.
-std::string cell_eta(const fs::path& cell_dir) {
+// A running cell's place from its run's status.yaml (`ndrl status`): "epoch 4/20, ETA 1h 06m (estimate);
+// <its progress line>", or "" when its run has not said yet (a build before status.yaml).
+std::string cell_progress(const fs::path& cell_dir) {
   if (!fs::exists(cell_dir / "config.yaml")) return "";
   const RunReport r = read_run_report(cell_dir);
-  const std::string eta = run_eta_summary(r, std::time(nullptr));
-  if (eta.empty()) return "";
-  std::string where;
+  if (r.state != RunState::running) return "";
+  std::string text;
   if (!r.run_unit.empty() && r.run_total > 0)
-    where = r.run_unit + " " + std::to_string(static_cast<int>(r.run_done) + 1) + "/" +
-            std::to_string(static_cast<int>(r.run_total)) + ", ";
-  return where + "ETA " + eta;
+    text = r.run_unit + " " + std::to_string(static_cast<int>(r.run_done) + 1) + "/" +
+           std::to_string(static_cast<int>(r.run_total));
+  const std::string eta = run_eta_summary(r, std::time(nullptr));
+  if (!eta.empty()) text += (text.empty() ? "" : ", ") + std::string("ETA ") + eta;
+  if (!r.phase_line.empty()) text += (text.empty() ? "" : "; ") + r.phase_line;
+  return text;
 }
 
 }  // namespace
@@ -103,10 +105,10 @@ int print_sweep_status(const Sweep& sweep) {
     else if (gone) note = "its process is gone (interrupted; a rerun resumes it)";
     if (s.state == CellState::running && !gone) {
       if (s.started_unix > 0) elapsed = format_duration(now_unix() - s.started_unix);  // so far
-      const std::string eta = cell_eta(sweep.cell_dir(cell));
-      if (!eta.empty()) note += (note.empty() ? "" : "; ") + eta;
-      const std::string last = last_log_message(sweep.cell_dir(cell));
-      if (!last.empty()) note += (note.empty() ? "" : "; ") + last;
+      // Where its run says it is; a run of an older build: the last line it logged.
+      std::string where = cell_progress(sweep.cell_dir(cell));
+      if (where.empty()) where = last_log_message(sweep.cell_dir(cell));
+      if (!where.empty()) note += (note.empty() ? "" : "; ") + where;
     }
     std::printf("%-5d %-40s %-11s %5d %7d %9s  %s\n", cell.index, cell.name.c_str(), state_name(s.state), s.exit_code,
                 s.attempt, elapsed.c_str(), note.c_str());
