@@ -1,6 +1,8 @@
 #include "ndrl/core/run_status.hpp"
 
 #include <fmt/format.h>
+#include <signal.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -156,6 +158,25 @@ RunReport read_run_report(const fs::path& dir) {
     r.state = RunState::finished;
   else
     r.state = RunState::stopped;
+  if (!r.has_status && fs::exists(dir / "sweep-status")) {
+    // A sweep cell of a build before status.yaml (and its lock): what its sweep recorded, with
+    // a running cell checked against its supervisor's process on this host.
+    try {
+      const YAML::Node cell = YAML::LoadFile((dir / "sweep-status").string());
+      r.said_state = "sweep: " + text(cell, "state");
+      r.host = text(cell, "host");
+      const auto pid = number(cell, "pid");
+      char host[256] = {};
+      ::gethostname(host, sizeof host - 1);
+      if (text(cell, "state") == "done") {
+        r.state = RunState::finished;
+      } else if (text(cell, "state") == "running" && pid && r.host == host && ::kill(static_cast<pid_t>(*pid), 0) == 0) {
+        r.state = RunState::running;
+        r.pid = static_cast<long>(*pid);
+      }
+    } catch (const YAML::Exception&) {
+    }
+  }
   return r;
 }
 
@@ -180,6 +201,8 @@ int print_run_status(const fs::path& dir) {
   std::string state = run_state_name(r.state);
   if (r.state == RunState::running && r.pid)
     state += " (pid " + std::to_string(*r.pid) + (r.host.empty() ? "" : " on " + r.host) + ")";
+  else if (!r.has_status && r.said_state.rfind("sweep: ", 0) == 0)
+    state += " (as its sweep-status says: " + r.said_state.substr(7) + "; a run of a build before status.yaml)";
   else if (r.state == RunState::stopped && !r.has_status)
     state += "? (no status.yaml: a run of an older build, or one that ended before writing it; see its log.txt)";
   else if (r.state == RunState::stopped && r.said_state == "running")

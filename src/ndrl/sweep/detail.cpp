@@ -170,4 +170,27 @@ bool slurm_job_queued(const std::string& job_id) {
   return queued.exit_code == 0 && !trim(queued.output).empty();
 }
 
+void SweepWork::running(int cell, double fraction) {
+  share_[cell] = std::clamp(fraction, 0.0, 0.99);
+  head_start_.emplace(cell, share_[cell]);
+}
+
+void SweepWork::finished(int cell) {
+  const auto it = head_start_.find(cell);
+  finished_work_ += 1.0 - (it == head_start_.end() ? 0.0 : it->second);
+  share_.erase(cell);
+}
+
+double SweepWork::total() const {
+  double ahead = 0.0;
+  for (const auto& [cell, start] : head_start_) ahead += start;
+  return cells_ - ahead;
+}
+
+double SweepWork::done() const {
+  double work = finished_work_;
+  for (const auto& [cell, fraction] : share_) work += fraction - head_start_.at(cell);
+  return work;
+}
+
 }  // namespace ndrl::sweep::detail

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -80,5 +81,24 @@ std::string trim(std::string text);
 std::string recorded_job_id(const Sweep& sweep);
 // Whether squeue still lists the job.
 bool slurm_job_queued(const std::string& job_id);
+
+// A launcher's share of a sweep's work, in cells, for its progress line: the cells it runs to
+// their end, the running ones by the fraction their run reports (status.yaml), less what each had
+// done before the launcher first saw it running (a resumed cell), so that the rate counts this
+// launcher's work alone.
+class SweepWork {
+ public:
+  explicit SweepWork(int cells) : cells_(cells) {}
+  // `cell` reports `fraction` of its run done; its first report fixes its head start.
+  void running(int cell, double fraction);
+  void finished(int cell);  // done or failed
+  double total() const;     // the cells, less their head starts
+  double done() const;
+
+ private:
+  int cells_;
+  std::map<int, double> head_start_, share_;
+  double finished_work_ = 0.0;
+};
 
 }  // namespace ndrl::sweep::detail

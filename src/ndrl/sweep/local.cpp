@@ -199,16 +199,8 @@ int run_sweep_local(const Sweep& sweep, const LocalOptions& options) {
   // The cells this launcher runs to their end, done or failed, with the running ones' fractions
   // from their status.yaml (so the rate and ETA move before a cell ends).
   progress::Phase bar("sweep " + sweep.spec.name, static_cast<double>(todo.size()), "cells");
-  // A resumed cell's work before this launcher does not count: its fraction when first seen
-  // (head start) is taken off both the total and what is done.
+  SweepWork work(static_cast<int>(todo.size()));
   double last_look = -1e300;
-  std::map<int, double> head_start, share;
-  double finished_work = 0.0;
-  auto cell_finished = [&](int index) {
-    const auto it = head_start.find(index);
-    finished_work += 1.0 - (it == head_start.end() ? 0.0 : it->second);
-    share.erase(index);
-  };
   auto update_bar = [&] {
     const double now = progress::now_s();
     if (now - last_look < progress::kStatusEvery) return;
@@ -216,19 +208,13 @@ int run_sweep_local(const Sweep& sweep, const LocalOptions& options) {
     for (const auto& [pid, index] : running) {
       try {
         const RunReport r = read_run_report(sweep.cell_dir(sweep.cells[static_cast<std::size_t>(index)]));
-        if (r.state != RunState::running || r.run_total <= 0) continue;
-        share[index] = std::min(0.99, r.run_done / r.run_total);
-        head_start.emplace(index, share[index]);
+        if (r.state == RunState::running && r.run_total > 0) work.running(index, r.run_done / r.run_total);
       } catch (const std::exception&) {
         // not begun yet (no config.yaml): nothing to add
       }
     }
-    double ahead = 0.0, done_work = finished_work;
-    for (const auto& [index, start] : head_start) ahead += start;
-    for (const auto& [pid, index] : running)
-      if (const auto it = share.find(index); it != share.end()) done_work += it->second - head_start[index];
-    bar.retotal(static_cast<double>(todo.size()) - ahead);
-    bar.update(done_work);
+    bar.retotal(work.total());
+    bar.update(work.done());
   };
 
   StopSignals stop;
@@ -290,13 +276,13 @@ int run_sweep_local(const Sweep& sweep, const LocalOptions& options) {
     if (s.state == CellState::done) {
       ++done;
       ++finished_here;
-      cell_finished(cell.index);
+      work.finished(cell.index);
       finished_time += elapsed_s(s);
       progress(cell, "done in " + format_duration(elapsed_s(s)));
     } else if (s.state == CellState::failed) {
       failed.push_back(cell.index);
       ++finished_here;
-      cell_finished(cell.index);
+      work.finished(cell.index);
       finished_time += elapsed_s(s);
       progress(cell, "failed (" + end_text(s) + "), see " + (dir / "stdout.log").string());
     } else {
