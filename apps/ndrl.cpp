@@ -349,8 +349,9 @@ int main(int argc, char** argv) {
                         "Run (or submit) only these cell indices of sweep.csv, e.g. 4-7 or 0,2,5-6 (default: all)");
   sweep_cmd->require_subcommand(0, 1);
   auto* sweep_status_cmd = sweep_cmd->add_subcommand(
-      "status", "Each cell's state from its run directory (a running cell: time so far, last log line), with "
-      "squeue/sacct's view of a submitted Slurm job");
+      "status", "Each cell's state from its run directory (a running cell: time so far, its epoch or stage and ETA "
+      "and its progress line from status.yaml, or the last line it logged), with squeue/sacct's view of a submitted "
+      "Slurm job");
   sweep_status_cmd
       ->add_option("dir", sweep.dir, "Sweep directory, or the sweep file (then its default directory runs/sweeps/<name>)")
       ->required();
