@@ -15,8 +15,10 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 # metric that differs between two uninterrupted runs.
 untimed() { grep -v '^[0-9]*,time,' "$1"; }
 
-# The tiny runs below make 4 to 13 writes; one still killed at write 40 writes without end.
-max_writes=40
+# The tiny runs below make 9 to 19 writes here; their status.yaml (rewritten at most once a
+# second at a phase's start) makes a few more on a slower machine. One still killed at write 80
+# writes without end.
+max_writes=80
 
 # A fit-model run's result is its model, whose checkpoint bytes differ between two runs (LibTorch
 # writes a random serialization id): it is compared by the paths it samples.
