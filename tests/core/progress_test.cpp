@@ -72,6 +72,14 @@ TEST_F(FakeClock, PhaseLineCountsFromItsStart) {
   EXPECT_TRUE(contains(phase.line(), "ETA 45s")) << phase.line();
 }
 
+TEST_F(FakeClock, AnOpenEndedPhaseHasNoEta) {
+  Phase phase("ensemble fit", 0, "epochs");  // until its holdout stops improving
+  t += 4;
+  phase.update(8);
+  EXPECT_TRUE(contains(phase.line(), "ensemble fit: 8 epochs (until it stops improving), 2.00 epochs/s")) << phase.line();
+  EXPECT_FALSE(contains(phase.line(), "ETA")) << phase.line();
+}
+
 TEST_F(FakeClock, ResumedPhaseRateCountsOnlyThisProcess) {
   Phase phase("ode fit", 200, "epochs", Share::none, 150);
   t += 20;

@@ -188,7 +188,7 @@ void write_status(State& s, double now, const std::string& state_name) {
     put("phase_unit", p.unit());
     put("phase_line", p.line());
     put("phase_rate_per_s", e.rate);
-    if (e.eta_s) put("phase_eta_s", *e.eta_s);
+    if (e.eta_s && p.total() > 0) put("phase_eta_s", *e.eta_s);
   }
   for (const auto& [key, value] : r.fields) put(key, value);
   out << YAML::EndMap;
@@ -365,11 +365,13 @@ std::string Phase::line(bool brief) const {
   std::lock_guard lock(s.mutex);
   const double now = now_s();
   const auto e = estimate(done_ - start_done_, total_ - done_, now - start_s_);
-  std::string text = fmt::format("{}: {}/{} {} ({:.0f}%), ", label_, format_count(done_), format_count(total_), unit_,
-                                 100.0 * fraction());
+  const bool open_ended = total_ <= 0;  // e.g. an ensemble fit until its holdout stops improving
+  std::string text = open_ended ? fmt::format("{}: {} {} (until it stops improving), ", label_, format_count(done_), unit_)
+                                : fmt::format("{}: {}/{} {} ({:.0f}%), ", label_, format_count(done_),
+                                              format_count(total_), unit_, 100.0 * fraction());
   text += e.eta_s ? fmt::format("{} {}/s", format_rate(e.rate), unit_) : "rate ?";
-  text += fmt::format(", elapsed {}, ETA {}", format_duration(now - start_s_),
-                      e.eta_s ? format_duration(*e.eta_s) : "?");
+  text += fmt::format(", elapsed {}", format_duration(now - start_s_));
+  if (!open_ended) text += ", ETA " + (e.eta_s ? format_duration(*e.eta_s) : std::string("?"));
   const std::string run = run_eta_text(s, now, brief);
   if (!run.empty()) text += "; " + run;
   return text;
