@@ -77,7 +77,11 @@ SacCartPoleResult train_sac_cartpole(Sac& agent, envs::Env& env, envs::Env& eval
 
   SacCartPoleResult result;
   // Its unit is the run's current one (a policy of the policy-in-model, a cell's source policy).
-  progress::Phase bar(label, config.n_episodes + 1, "episodes", progress::Share::run);
+  // Counted in env steps when a step budget ends the loop (the scratch SAC's episode cap is
+  // effectively unbounded), else in episodes.
+  const bool by_steps = config.max_env_steps > 0;
+  progress::Phase bar(label, by_steps ? config.max_env_steps : config.n_episodes + 1.0, by_steps ? "steps" : "episodes",
+                      progress::Share::run);
   for (int episode = 0; episode <= config.n_episodes && !result.budget_reached; ++episode) {
     auto obs = env.reset();
     double episode_return = 0.0;
@@ -107,7 +111,7 @@ SacCartPoleResult train_sac_cartpole(Sac& agent, envs::Env& env, envs::Env& eval
       if (r.terminated || r.truncated || result.budget_reached) break;
     }
     ++result.episodes;
-    bar.update(config.max_env_steps > 0 && result.budget_reached ? config.n_episodes + 1 : result.episodes);
+    bar.update(static_cast<double>(by_steps ? result.env_steps : result.episodes));
     result.updates += updates;
     if (metrics) {
       const auto at = result.env_steps;
