@@ -12,6 +12,7 @@
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/metrics.hpp"
 #include "ndrl/nn/checkpoint.hpp"
+#include "ndrl/nn/fused.hpp"
 #include "ndrl/nn/init.hpp"
 #include "ndrl/nn/mlp.hpp"
 #include "ndrl/train/ensemble_fit.hpp"
@@ -179,6 +180,44 @@ TEST(GaussianEnsemble, RowsThroughTheirOwnMemberMatchTheFullPrediction) {
       EXPECT_LT(max_abs_diff(rows.logvar, all.logvar.gather(0, idx).squeeze(0)), 1e-5);
     }
   }
+}
+
+TEST(GaussianEnsemble, PaddedGroupWidthIsAPowerOfTwoUpTo32AndAMultipleOf32Beyond) {
+  for (std::int64_t rows = 1; rows <= 5000; ++rows) {
+    const std::int64_t w = padded_group_width(rows);
+    ASSERT_GE(w, rows) << rows;
+    if (rows <= 32) {
+      EXPECT_EQ(w & (w - 1), 0) << rows;  // a power of two
+      EXPECT_LT(w, 2 * rows) << rows;     // the smallest one
+    } else {
+      EXPECT_EQ(w % 32, 0) << rows;
+      EXPECT_LT(w - rows, 32) << rows;
+    }
+  }
+  EXPECT_EQ(padded_group_width(3), 4);
+  EXPECT_EQ(padded_group_width(33), 64);
+  EXPECT_EQ(padded_group_width(1640), 1664);
+}
+
+// MBPO's rollouts draw one elite per row, so the largest member group changes size with every
+// draw. The fused layers build one plan per batch size: the padded width keeps the sizes few.
+TEST(GaussianEnsemble, EliteDrawsReuseTheFusedPlansOfAFewPaddedWidths) {
+  if (!nn::fused_inference_enabled()) GTEST_SKIP() << "fused layers are off on this CPU or backend";
+  auto gen = nn::make_generator(11);
+  GaussianEnsemble model({3, 2, 0.0}, small_config(), gen);
+  const auto obs = torch::randn({600, 3}, gen);
+  const auto act = torch::randn({600, 2}, gen);
+  torch::NoGradGuard no_grad;
+  std::set<std::int64_t> widths;  // the padded widths the 40 draws need, computed independently
+  for (int call = 0; call < 40; ++call) {
+    const auto s = model.sample_elite_gaussian(obs, act, gen);
+    const auto counts = torch::bincount(s.member, {}, model.members());
+    widths.insert(padded_group_width(counts.max().item<std::int64_t>()));
+  }
+  // Each elite builds one plan per padded width it ran at: at most elites x widths, where one
+  // plan per call and member (the unpadded sizes) would be 200.
+  EXPECT_LE(static_cast<std::size_t>(model.fused_plans_built()), widths.size() * model.n_elites());
+  EXPECT_LE(widths.size(), 4u);
 }
 
 // --- (6) soft log-variance bounds ---------------------------------------------------------

@@ -51,6 +51,15 @@ EnsemblePrediction chunked(std::int64_t rows, std::int64_t chunk, std::int64_t d
 
 }  // namespace
 
+std::int64_t padded_group_width(std::int64_t rows) {
+  if (rows <= 32) {
+    std::int64_t w = 1;
+    while (w < rows) w *= 2;
+    return w;
+  }
+  return (rows + 31) / 32 * 32;
+}
+
 GaussianEnsemble::GaussianEnsemble(ModelDims dims, const EnsembleConfig& config, at::Generator& gen)
     : TransitionModel(dims), config_(config) {
   config_.validate("model.ens");
@@ -179,14 +188,15 @@ EnsemblePrediction GaussianEnsemble::rows_unchunked(const at::Tensor& scaled, co
     return {empty, empty};
   }
   // Group the rows by member: the members that occur (G of them) each get a block of
-  // `width` rows, the largest group's size, padded with zero rows whose outputs are dropped.
+  // `width` rows, the largest group's size rounded up (padded_group_width), padded with zero rows
+  // whose outputs are dropped.
   const auto counts = torch::bincount(member, {}, members());  // [E]
   const auto active = counts.nonzero().squeeze(1);            // [G], ascending
   const std::int64_t groups = active.size(0);
   const auto group_of_member = torch::full({members()}, -1, long_opts).index_copy_(0, active, torch::arange(groups, long_opts));
   const auto group = group_of_member.index_select(0, member);  // [B]
   const auto group_counts = counts.index_select(0, active);    // [G]
-  const std::int64_t width = group_counts.max().item<std::int64_t>();
+  const std::int64_t width = padded_group_width(group_counts.max().item<std::int64_t>());
   const auto [sorted, order] = torch::sort(group, /*stable=*/true, 0, false);
   const auto first_of_group = group_counts.cumsum(0) - group_counts;                    // [G]
   const auto rank = torch::arange(rows, long_opts) - first_of_group.index_select(0, sorted);  // within its group
@@ -255,6 +265,12 @@ at::Tensor GaussianEnsemble::training_loss(const at::Tensor& scaled, const at::T
   auto loss = (weighted_sq.mean({1, 2}) + pred.logvar.mean({1, 2})).sum() + weight_decay_loss();
   if (config_.learnable_bounds) loss = loss + 0.01 * (max_logvar_.sum() - min_logvar_.sum());
   return loss;
+}
+
+std::int64_t GaussianEnsemble::fused_plans_built() const {
+  std::int64_t total = 0;
+  for (const auto& f : fused_) total += f->plans_built();
+  return total;
 }
 
 at::Tensor GaussianEnsemble::holdout_mse(const at::Tensor& scaled, const at::Tensor& targets, std::int64_t chunk) {

@@ -82,6 +82,13 @@ struct EnsembleData {
 EnsembleData make_ensemble_data(const at::Tensor& obs, const at::Tensor& action, const at::Tensor& reward,
                                 const at::Tensor& next_obs);
 
+// The rows per member block of predict_rows: the largest group's row count rounded up to a
+// power of two up to 32 and to a multiple of 32 beyond. The fused layers build one oneDNN
+// primitive per batch size, and the largest group's size changes with nearly every random draw
+// (MBPO's rollouts draw one elite per row), so without this every call would build its primitives
+// anew (bench_ensemble BM_SampleElite).
+std::int64_t padded_group_width(std::int64_t rows);
+
 class GaussianEnsemble : public TransitionModel {
  public:
   // Weights are drawn from `gen` (see reset_parameters).
@@ -146,6 +153,9 @@ class GaussianEnsemble : public TransitionModel {
   // CartPole adaptation (envs-and-cartpole.md §9.2): only the output layer (weights and
   // biases, all members) keeps training.
   void freeze_except_output_layer();
+
+  // How many batch-size plans the members' fused layers have built so far (tests).
+  std::int64_t fused_plans_built() const;
 
   const std::vector<at::Tensor>& weights() const { return weights_; }  // [E, in_l, out_l]
   const std::vector<at::Tensor>& biases() const { return biases_; }    // [E, 1, out_l]

@@ -116,6 +116,7 @@ struct FusedMlp::Impl {
   std::map<std::tuple<std::int64_t, Precision, int, int>, Plan> plans;
   std::uint64_t verified_scope = 0;
   std::int64_t packs = 0;
+  std::int64_t plans_built = 0;
   std::mutex mutex;  // guards the above; held while checking, packing and finding a plan
 
   bool fresh(const std::vector<DenseLayer>& layers) const {
@@ -227,6 +228,7 @@ FusedMlp::FusedMlp() : impl_(std::make_unique<Impl>()) {}
 FusedMlp::~FusedMlp() = default;
 
 std::int64_t FusedMlp::packs() const { return impl_->packs; }
+std::int64_t FusedMlp::plans_built() const { return impl_->plans_built; }
 
 at::Tensor FusedMlp::forward(const std::vector<DenseLayer>& layers, const at::Tensor& x) {
   Impl& im = *impl_;
@@ -260,6 +262,7 @@ at::Tensor FusedMlp::forward(const std::vector<DenseLayer>& layers, const at::Te
       // another worker may be running on its plan.
       if (im.plans.size() >= 32 && !at::in_parallel_region()) im.plans.clear();
       it = im.plans.emplace(key, im.build(m, precision)).first;
+      ++im.plans_built;
     }
     found = &it->second;
   }

@@ -86,6 +86,8 @@ class FusedMlp {
 
   // How many times the weights were packed (tests: once per weight change).
   std::int64_t packs() const;
+  // How many batch-size plans (one primitive per layer each) were built (tests).
+  std::int64_t plans_built() const;
 
  private:
   struct Impl;
