@@ -229,7 +229,43 @@ def check_table(figures):
     print(f"ok: table ({len(rows)} rows)")
 
 
+def check_energy_verdicts():
+    """The energy-distance verdict of the plot script on hand cases: per seed {fraction: distance};
+    the differences are compared with 2 standard errors over seeds (sample variances)."""
+    sys.path.insert(0, os.path.join(ROOT, "tools", "plot"))
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("mujoco_planning", os.path.join(ROOT, "tools", "plot", "mujoco-planning.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+
+    def seeds(*rows):
+        return [dict(zip((0.2, 0.6, 1.0), r)) for r in rows]
+    cases = [
+        # lower by 0.2 at every fraction, se 0.014: holds
+        ("lower beyond noise", seeds((0.10, 0.10, 0.10), (0.12, 0.12, 0.12)), seeds((0.30, 0.30, 0.30), (0.32, 0.32, 0.32)),
+         True, None, ["20%: 0.110 +- 0.010 vs 0.310 +- 0.010 (difference -0.200 +- 0.014)"]),
+        # 20%: -0.1 with se sqrt(0.02 / 2) = 0.1, within 2 se; 60% and 100%: -0.2 +- 0.014
+        ("lower, within noise at 20%", seeds((0.10, 0.10, 0.10), (0.30, 0.12, 0.12)), seeds((0.30, 0.30, 0.30), (0.30, 0.32, 0.32)),
+         None, "undecided (within noise at 20%)", ["(difference -0.100 +- 0.100)"]),
+        # clearly lower at 20%, clearly higher at 100%
+        ("sign changes", seeds((0.10, 0.20, 0.50), (0.11, 0.21, 0.51)), seeds((0.30, 0.20, 0.30), (0.31, 0.21, 0.31)),
+         None, "undecided (lower at some fractions only)", ["100%: 0.505"]),
+        # higher everywhere, one seed on a side: the sign alone
+        ("higher, one seed", seeds((0.40, 0.40, 0.40)), seeds((0.30, 0.30, 0.30), (0.32, 0.32, 0.32)),
+         False, None, ["one seed on a side: no noise estimate"]),
+    ]
+    for name, better, worse, want, label, fragments in cases:
+        holds, got_label, text = module.energy_verdict(better, worse)
+        if holds is not want or (want is None and got_label != label):
+            fail(f"energy verdict '{name}': {holds}, {got_label} ({text})")
+        for fragment in fragments:
+            if fragment not in text:
+                fail(f"energy verdict '{name}': '{fragment}' not in '{text}'")
+    print(f"ok: {len(cases)} energy verdicts")
+
+
 def main():
+    check_energy_verdicts()
     tmp = tempfile.mkdtemp()
     try:
         sweep, index = make_sweep(tmp)

@@ -396,6 +396,34 @@ def diff_text(d, se):
     return f"difference {d:+.0f} +- {se:.0f} (standard error over seeds; within noise if |difference| <= {NOISE:g} se)"
 
 
+def energy_verdict(better, worse):
+    """better, worse: per seed, {fraction of the window: energy distance}. Whether `better`'s
+    predictions match the real observations better at every fraction both have: (True, False or
+    None, the label of None, the numbers). At each fraction the means are compared as compare()
+    does (beyond NOISE standard errors over seeds, or by sign with one seed on a side): lower
+    everywhere holds, higher everywhere does not, and otherwise the claim is undecided, either
+    within noise (no fraction clearly higher) or with the sign changing between fractions."""
+    fractions = sorted(set.intersection(*[set(d) for d in better + worse]))
+    parts, signs = [], []
+    for f in fractions:
+        b, w = [d[f] for d in better], [d[f] for d in worse]
+        sign, d, se = compare(b, w)
+        signs.append(sign)
+        noise = "one seed on a side: no noise estimate" if se is None else f"+- {se:.3f}"
+        parts.append(f"{100 * f:.0f}%: {np.mean(b):.3f} +- {np.std(b):.3f} vs {np.mean(w):.3f} +- {np.std(w):.3f} "
+                     f"(difference {d:+.3f} {noise})")
+    text = ", ".join(parts) + (f" (standard errors over seeds; within noise if |difference| <= {NOISE:g} se)"
+                               if any("no noise" not in p for p in parts) else "")
+    if signs and all(x < 0 for x in signs):
+        return True, None, text
+    if signs and all(x > 0 for x in signs):
+        return False, None, text
+    if any(x < 0 for x in signs) and any(x > 0 for x in signs):
+        return None, "undecided (lower at some fractions only)", text
+    within = [f"{100 * f:.0f}%" for f, x in zip(fractions, signs) if x == 0]
+    return None, f"undecided (within noise at {', '.join(within)})", text
+
+
 def trailing_mean(values, k=SMOOTH):
     values = np.asarray(values, float)
     return np.array([values[max(0, i - k + 1):i + 1].mean() for i in range(len(values))])
@@ -797,15 +825,10 @@ def claims_of(groups, run_dirs):
                 claims.not_measured(claim, "no predictions.csv in the " +
                                     " and ".join(NAMES[m] for m in (better, worse) if not e[m]) + f" runs of {name}")
                 continue
-            fractions = sorted(set.intersection(*[set(d) for m in e for d in e[m]]))
-            stats = {m: {f: (np.mean([d[f] for d in e[m]]), np.std([d[f] for d in e[m]])) for f in fractions} for m in e}
-            lower = [stats[better][f][0] < stats[worse][f][0] for f in fractions]
-            claims.check(claim, True if all(lower) else False if not any(lower) else None,
+            holds, label, text = energy_verdict(e[better], e[worse])
+            claims.check(claim, holds,
                          f"energy distance (mean +- std over seeds; {NAMES[better]} {len(e[better])}, {NAMES[worse]} "
-                         f"{len(e[worse])} seeds), {NAMES[better]} vs {NAMES[worse]}: " +
-                         ", ".join(f"{100 * f:.0f}%: {stats[better][f][0]:.3f} +- {stats[better][f][1]:.3f} vs "
-                                   f"{stats[worse][f][0]:.3f} +- {stats[worse][f][1]:.3f}" for f in fractions),
-                         undecided="undecided (lower at some fractions only)")
+                         f"{len(e[worse])} seeds), {NAMES[better]} vs {NAMES[worse]}: " + text, undecided=label)
 
     # §14 item 7: wall time
     for name in sorted(set(names) | {"walker2d"}, key=setting_order):
