@@ -263,6 +263,24 @@ def check_energy_verdicts():
                 fail(f"energy verdict '{name}': '{fragment}' not in '{text}'")
     print(f"ok: {len(cases)} energy verdicts")
 
+    # L-SDE the best method (§14 item 4) on the final return and the mean over the curve, per seed
+    lsde, sac = [800.0, 820.0], [400.0, 410.0]
+    best = [
+        ("clearly best", {"lsde": lsde, "sac": sac}, {"lsde": lsde, "sac": sac}, True, None),
+        # 600 vs 500 with se sqrt(2 * 100^2 / 2) = 100: within 2 se
+        ("within noise", {"lsde": [500.0, 700.0], "sac": [400.0, 600.0]}, {"lsde": lsde, "sac": sac},
+         None, "undecided (within noise)"),
+        ("a rival above on one measure", {"lsde": lsde, "sac": sac}, {"lsde": sac, "sac": lsde},
+         None, "undecided (best on one measure only)"),
+        ("a rival above on both", {"lsde": sac, "sac": lsde, "sde": sac}, {"lsde": sac, "sac": sac, "sde": lsde},
+         False, None),
+    ]
+    for name, final, curve, want, label in best:
+        holds, got_label = module.best_method_verdict("lsde", final, curve)
+        if holds is not want or got_label != label:
+            fail(f"best-method verdict '{name}': {holds}, {got_label}")
+    print(f"ok: {len(best)} best-method verdicts")
+
 
 def main():
     check_energy_verdicts()

@@ -424,6 +424,23 @@ def energy_verdict(better, worse):
     return None, f"undecided (within noise at {', '.join(within)})", text
 
 
+def best_method_verdict(method, *measures):
+    """Whether `method` is the best on every measure ({method: per-seed values} each, e.g. the final
+    return and the mean over the curve), each rival compared as compare() does (beyond NOISE
+    standard errors over seeds): (True, False or None, the label of None). It holds when it is above
+    every rival on every measure; it does not when on every measure some rival is above it; a rival
+    above it on some measures only leaves it "best on one measure only", and otherwise the gaps
+    are within noise."""
+    signs = [[compare(values[method], values[m])[0] for m in values if m != method] for values in measures]
+    if all(x > 0 for v in signs for x in v):
+        return True, None
+    if all(any(x < 0 for x in v) for v in signs):
+        return False, None
+    if any(x < 0 for v in signs for x in v):
+        return None, "undecided (best on one measure only)"
+    return None, "undecided (within noise)"
+
+
 def trailing_mean(values, k=SMOOTH):
     values = np.asarray(values, float)
     return np.array([values[max(0, i - k + 1):i + 1].mean() for i in range(len(values))])
@@ -738,18 +755,23 @@ def claims_of(groups, run_dirs):
         if measured is None:
             continue
         methods, steps = measured
-        final = {m: s.groups[m].per_seed(steps)[:, -1].mean() for m in methods}
-        curve = {m: s.groups[m].per_seed(steps).mean() for m in methods}
-        top_final, top_curve = max(final, key=final.get), max(curve, key=curve.get)
-        holds = None if (top_final == "lsde") != (top_curve == "lsde") else top_final == "lsde"
+        final = {m: s.groups[m].per_seed(steps)[:, -1] for m in methods}
+        curve = {m: s.groups[m].per_seed(steps).mean(1) for m in methods}
+        rivals = [m for m in methods if m != "lsde"]
+        holds, label = best_method_verdict("lsde", final, curve)
         absent = [NAMES[m] for m in METHODS if not s.has(m)]
+
+        def ranked(values):
+            order = sorted(values, key=lambda m: -values[m].mean())
+            return ", ".join(f"{NAMES[m]} {values[m].mean():.0f}" for m in order)
+
+        def against(values):
+            return "; ".join(f"vs {NAMES[m]} {diff_text(*compare(values['lsde'], values[m])[1:])}" for m in rivals)
         claims.check(claim, holds,
-                     f"{s.budget(methods, steps)}: final return " +
-                     ", ".join(f"{NAMES[m]} {final[m]:.0f}" for m in sorted(final, key=lambda m: -final[m])) +
-                     "; mean over the curve " +
-                     ", ".join(f"{NAMES[m]} {curve[m]:.0f}" for m in sorted(curve, key=lambda m: -curve[m])) +
+                     f"{s.budget(methods, steps)}: final return {ranked(final)} (L-SDE {against(final)}); "
+                     f"mean over the curve {ranked(curve)} (L-SDE {against(curve)})" +
                      (f"; methods without runs: {', '.join(absent)}" if absent else ""),
-                     undecided="undecided (best on one measure only)")
+                     undecided=label)
 
     # §14 item 5: MBPO
     def mbpo_against_sdes(name, measure):
