@@ -1,5 +1,5 @@
-epochs_done: 13
-state: state-13.pt
-models: models-13.pt
+epochs_done: 19
+state: state-19.pt
+models: models-19.pt
 model_pool: false
 phase: running
