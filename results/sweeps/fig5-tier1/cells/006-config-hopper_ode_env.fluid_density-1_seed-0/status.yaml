@@ -6,19 +6,21 @@ state: running
 pid: 29235
 host: vm
 started_utc: 2026-12-17T21:53:15Z
-updated_utc: 2026-12-17T21:54:06Z
-updated_unix: 1797544446
+updated_utc: 2026-12-17T22:07:13Z
+updated_unix: 1797545233
 run_unit: epoch
 run_total: 20
-run_done: 0.37680000000000002
-run_rate_per_s: 0.0075263134529006256
-run_eta_s: 2607.2791311179394
-run_eta_estimate: true
-phase: epoch 1/20 env steps
-phase_done: 1884
+run_done: 3.4506000000000001
+run_rate_per_s: 0.0041193049491007275
+run_eta_s: 4017.5224229545925
+run_eta_estimate: false
+phase: epoch 4/20 env steps
+phase_done: 2253
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 1/20 env steps: 1884/5000 steps (38%), 37.8 steps/s, elapsed 50s, ETA 1m 22s; run: epoch 1/20, ETA 43m 27s (estimate until one epoch has finished)"
-phase_rate_per_s: 37.79486202199616
-phase_eta_s: 82.445068808202691
-env_steps: 1842
+phase_line: "epoch 4/20 env steps: 2253/5000 steps (45%), 18.0 steps/s, elapsed 2m 05s, ETA 2m 32s; run: epoch 4/20, ETA 1h 06m"
+phase_rate_per_s: 18.014145530875954
+phase_eta_s: 152.49127388760607
+env_steps: 17231
+last_eval_return: 203.10093744980125
+last_eval_env_steps: 15000
