@@ -6,21 +6,21 @@ state: running
 pid: 29235
 host: vm
 started_utc: 2026-12-17T21:53:15Z
-updated_utc: 2026-12-17T22:26:27Z
-updated_unix: 1797546387
+updated_utc: 2026-12-17T22:50:43Z
+updated_unix: 1797547843
 run_unit: epoch
 run_total: 20
-run_done: 5.0490000000000004
-run_rate_per_s: 0.0025358880634741088
-run_eta_s: 5895.7649650818857
+run_done: 7.8574000000000002
+run_rate_per_s: 0.0022793837405738217
+run_eta_s: 5327.1416233508671
 run_eta_estimate: false
-phase: epoch 6/20 env steps
-phase_done: 245
+phase: epoch 8/20 env steps
+phase_done: 4287
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 6/20 env steps: 245/5000 steps (5%), 26.3 steps/s, elapsed 9s, ETA 3m 01s; run: epoch 6/20, ETA 1h 38m"
-phase_rate_per_s: 26.270859737228161
-phase_eta_s: 180.9990250628052
-env_steps: 25201
-last_eval_return: 319.70101565976768
-last_eval_env_steps: 25000
+phase_line: "epoch 8/20 env steps: 4287/5000 steps (86%), 18.2 steps/s, elapsed 3m 56s, ETA 39s; run: epoch 8/20, ETA 1h 28m"
+phase_rate_per_s: 18.152982906915845
+phase_eta_s: 39.277291432272783
+env_steps: 39203
+last_eval_return: 286.59346406321657
+last_eval_env_steps: 35000
