@@ -1,5 +1,5 @@
-epochs_done: 4
-state: state-4.pt
-models: models-4.pt
+epochs_done: 16
+state: state-16.pt
+models: models-16.pt
 model_pool: false
 phase: running
