@@ -1,0 +1,19 @@
+# What this run's process last said of itself; `ndrl status DIR` reads it.
+experiment: mujoco-planning
+config: results/sweeps/fig5-tier1/configs/hopper/ode.yaml
+seed: 1
+state: finished
+pid: 30872
+host: vm
+started_utc: 2026-12-18T00:18:10Z
+updated_utc: 2026-12-18T00:39:23Z
+updated_unix: 1797554363
+run_unit: epoch
+run_total: 20
+run_done: 20
+run_rate_per_s: 0.0031428291033408964
+run_eta_s: 0
+run_eta_estimate: false
+env_steps: 100000
+last_eval_return: 781.81101979310483
+last_eval_env_steps: 100000

@@ -1,0 +1,5 @@
+format: 2
+epochs_done: 0
+state: state-0.pt
+model_pool: false
+phase: running
