@@ -1,0 +1,19 @@
+# What this run's process last said of itself; `ndrl status DIR` reads it.
+experiment: mujoco-planning
+config: results/sweeps/fig5-tier1/configs/hopper/ode.yaml
+seed: 0
+state: finished
+pid: 29235
+host: vm
+started_utc: 2026-12-17T21:53:15Z
+updated_utc: 2026-12-17T23:43:57Z
+updated_unix: 1797551037
+run_unit: epoch
+run_total: 20
+run_done: 20
+run_rate_per_s: 0.0030114709358802488
+run_eta_s: 0
+run_eta_estimate: false
+env_steps: 100000
+last_eval_return: 487.04321532200868
+last_eval_env_steps: 100000
