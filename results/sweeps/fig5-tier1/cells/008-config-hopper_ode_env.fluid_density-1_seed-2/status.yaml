@@ -6,21 +6,21 @@ state: running
 pid: 30880
 host: vm
 started_utc: 2026-12-18T00:18:13Z
-updated_utc: 2026-12-18T00:39:21Z
-updated_unix: 1797554361
+updated_utc: 2026-12-18T00:44:16Z
+updated_unix: 1797554656
 run_unit: epoch
 run_total: 20
-run_done: 4.8155999999999999
-run_rate_per_s: 0.003008960629326977
-run_eta_s: 5046.3937121690888
+run_done: 6.1013999999999999
+run_rate_per_s: 0.0032631003165515485
+run_eta_s: 4259.3235425529519
 run_eta_estimate: false
-phase: epoch 5/20 env steps
-phase_done: 4078
+phase: epoch 7/20 env steps
+phase_done: 507
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 5/20 env steps: 4078/5000 steps (82%), 29.1 steps/s, elapsed 2m 20s, ETA 32s; run: epoch 5/20, ETA 1h 24m"
-phase_rate_per_s: 29.071046338330881
-phase_eta_s: 31.715404711261481
-env_steps: 23968
-last_eval_return: 326.24093735825255
-last_eval_env_steps: 20000
+phase_line: "epoch 7/20 env steps: 507/5000 steps (10%), 25.3 steps/s, elapsed 20s, ETA 2m 58s; run: epoch 7/20, ETA 1h 10m"
+phase_rate_per_s: 25.282912919448222
+phase_eta_s: 177.7089536444939
+env_steps: 30410
+last_eval_return: 400.53466454338502
+last_eval_env_steps: 30000
