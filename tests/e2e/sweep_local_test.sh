@@ -125,6 +125,10 @@ for c in 000-seed-0 001-seed-1 002-seed-2; do [ "$(state $c)" = done ] || fail "
 [ "$(state 003-seed-3)" = failed ] && [ "$(field 003-seed-3 exit_code)" = 2 ] || fail "cell 3: $(cat "$cells/003-seed-3/sweep-status")"
 grep -q "holds another config" "$cells/003-seed-3/stdout.log" || fail "cell 3's log lacks its error"
 grep -q '^3,cells/003-seed-3,.*,seed=3,failed,2,' "$out/sweep.csv" || { fail "sweep.csv row of cell 3"; cat "$out/sweep.csv"; }
+# What is left: the failed cell, at the cost of its finished seeds (the cells differ only in seed).
+"$ndrl" sweep status "$out" >"$tmp/status-run2.log" 2>&1
+grep -q "^left: about .* of cell time in 1 unfinished cell (" "$tmp/status-run2.log" ||
+  fail "sweep status after run 2 does not estimate the failed cell: $(tail -1 "$tmp/status-run2.log")"
 
 # Run 3: cell 3 now runs, and its ndrl run is killed (a crash): marked failed, signal 9.
 rm "$cells/003-seed-3/config.yaml"
@@ -147,6 +151,7 @@ grep -q "4/4 cells done" "$tmp/run4.log" || fail "run 4: $(tail -1 "$tmp/run4.lo
   fail "run 5 had work to do: $(head -1 "$tmp/run5.log")"
 "$ndrl" sweep status "$out" >"$tmp/status.log" 2>&1 && grep -q "4 cells: 4 done" "$tmp/status.log" ||
   { fail "sweep status"; cat "$tmp/status.log"; }
+grep -q "^left:" "$tmp/status.log" && fail "a finished sweep has work left: $(grep "^left:" "$tmp/status.log")"
 # The sweep file stands for its default directory runs/sweeps/<name> (relative to the working
 # directory); without one there the error names it.
 mkdir -p "$tmp/wd/runs/sweeps" && ln -s "$out" "$tmp/wd/runs/sweeps/tiny"

@@ -193,4 +193,34 @@ double SweepWork::done() const {
   return work;
 }
 
+double RemainingWork::wall_s(int at_once) const {
+  return std::max(longest_s, seconds / std::max(1, at_once));
+}
+
+RemainingWork estimate_remaining(const std::vector<CellCost>& cells) {
+  std::map<std::string, std::pair<double, int>> cost;  // group -> (sum, count) over done cells
+  for (const auto& c : cells)
+    if (c.state == CellState::done && c.cost_s) {
+      auto& [sum, n] = cost[c.group];
+      sum += *c.cost_s;
+      ++n;
+    }
+  RemainingWork left;
+  for (const auto& c : cells) {
+    if (c.state == CellState::done) continue;
+    std::optional<double> seconds;
+    if (c.state == CellState::running && c.eta_s) seconds = std::max(0.0, *c.eta_s);
+    else if (const auto it = cost.find(c.group); it != cost.end())
+      seconds = it->second.first / it->second.second * (1.0 - std::clamp(c.fraction_done, 0.0, 1.0));
+    if (seconds) {
+      left.seconds += *seconds;
+      left.longest_s = std::max(left.longest_s, *seconds);
+      ++left.cells;
+    } else {
+      ++left.unmeasured[c.group];
+    }
+  }
+  return left;
+}
+
 }  // namespace ndrl::sweep::detail

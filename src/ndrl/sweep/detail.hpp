@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -100,5 +101,27 @@ class SweepWork {
   std::map<int, double> head_start_, share_;
   double finished_work_ = 0.0;
 };
+
+// What is left of a sweep in cell time (the seconds one cell runs, on the cores it was given),
+// for `ndrl sweep status`: a running cell by its own ETA (status.yaml), any other unfinished cell
+// by the mean cost of the finished cells of its group (the cells that differ only in their seed),
+// less the share of its run it has done. An unfinished cell without either is counted apart.
+struct CellCost {
+  std::string group;               // SweepCell::group()
+  CellState state = CellState::pending;
+  std::optional<double> cost_s;    // a done cell: the seconds its whole run took
+  double fraction_done = 0.0;      // an unfinished cell: the share of its run done
+  std::optional<double> eta_s;     // a running cell: its run's ETA
+};
+struct RemainingWork {
+  double seconds = 0.0;                   // the cell time of the unfinished cells estimated
+  int cells = 0;                          // how many unfinished cells that is
+  double longest_s = 0.0;                 // the longest of them
+  // The wall time with `at_once` cells running side by side: the cell time shared out, but no
+  // less than the longest cell.
+  double wall_s(int at_once) const;
+  std::map<std::string, int> unmeasured;  // group -> unfinished cells of it without an estimate
+};
+RemainingWork estimate_remaining(const std::vector<CellCost>& cells);
 
 }  // namespace ndrl::sweep::detail

@@ -2,7 +2,9 @@
 
 #include <cstdio>
 #include <fstream>
+#include <ctime>
 #include <map>
+#include <optional>
 
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/csv.hpp"
@@ -56,6 +58,52 @@ std::string cell_progress(const fs::path& cell_dir) {
   return text;
 }
 
+// A done cell's whole run time: its one attempt's wall time, or for a resumed cell (whose status
+// keeps its last attempt only) the sum of the epochs its run timed (metrics.csv `time` rows
+// `epoch_seconds`); nothing when neither is known.
+std::optional<double> cell_cost(const fs::path& cell_dir, const CellStatus& s) {
+  if (s.attempt == 1 && s.finished_unix > s.started_unix && s.started_unix > 0) return elapsed_s(s);
+  try {
+    const TextCsv metrics = read_text_csv(cell_dir / "metrics.csv");
+    const std::size_t phase = metrics.column("phase"), metric = metrics.column("metric"), value = metrics.column("value");
+    double total = 0.0;
+    int epochs = 0;
+    for (const auto& row : metrics.rows)
+      if (row[phase] == "time" && row[metric] == "epoch_seconds") {
+        total += std::stod(row[value]);
+        ++epochs;
+      }
+    if (epochs > 0) return total;
+  } catch (const std::exception&) {  // no metrics.csv, or not one of epochs
+  }
+  return std::nullopt;
+}
+
+// "left: about 13.2 h of cell time in 12 unfinished cells (...), about 6.6 h with 2 at a time, as
+// now; not estimated, ...".
+std::string remaining_text(const RemainingWork& left, int running) {
+  std::string text;
+  if (left.cells > 0) {
+    text = "left: about " + format_duration(left.seconds) + " of cell time in " + std::to_string(left.cells) +
+           " unfinished cell" + (left.cells == 1 ? "" : "s") +
+           " (from the running cells' ETAs and the finished seeds of each config)";
+    if (running > 1)
+      text += ", about " + format_duration(left.wall_s(running)) + " with " + std::to_string(running) +
+              " at a time, as now";
+  }
+  if (!left.unmeasured.empty()) {
+    int n = 0;
+    std::string groups;
+    for (const auto& [group, count] : left.unmeasured) {
+      n += count;
+      groups += (groups.empty() ? "" : ", ") + group + " (" + std::to_string(count) + ")";
+    }
+    text += std::string(text.empty() ? "left:" : ";") + " not estimated, " + std::to_string(n) + " cell" +
+            (n == 1 ? "" : "s") + " with no finished seed of their config yet: " + groups;
+  }
+  return text;
+}
+
 }  // namespace
 
 int print_sweep_status(const Sweep& sweep) {
@@ -93,16 +141,32 @@ int print_sweep_status(const Sweep& sweep) {
                 on_path("squeue") ? "" : " (squeue is not on PATH: states from the run directories only)");
   }
   std::map<CellState, int> counts;
+  std::vector<CellCost> costs;
+  int running_now = 0;
   std::printf("%-5s %-40s %-11s %5s %7s %9s  %s\n", "cell", "dir", "state", "exit", "attempt", "elapsed", "note");
   for (const auto& cell : sweep.cells) {
     const CellStatus s = read_cell_status(sweep.cell_dir(cell));
     ++counts[s.state];
+    CellCost cost{cell.group(), s.state, std::nullopt, 0.0, std::nullopt};
+    if (s.state == CellState::done) {
+      cost.cost_s = cell_cost(sweep.cell_dir(cell), s);
+    } else if (fs::exists(sweep.cell_dir(cell) / "config.yaml")) {
+      try {
+        const RunReport r = read_run_report(sweep.cell_dir(cell));
+        if (r.run_total > 0) cost.fraction_done = r.run_done / r.run_total;
+        if (r.state == RunState::running) cost.eta_s = r.run_eta_at(std::time(nullptr));
+      } catch (const std::exception&) {  // a run directory it cannot read: no estimate of its own
+      }
+    }
     std::string note;
     std::string elapsed = s.finished_unix > 0 ? format_duration(elapsed_s(s)) : "-";
     const bool gone =
         s.state == CellState::running && s.slurm_job.empty() && !running_here(s) && s.host == hostname();
     if (const auto it = slurm_state.find(cell.index); it != slurm_state.end()) note = "slurm " + it->second;
     else if (gone) note = "its process is gone (interrupted; a rerun resumes it)";
+    if (s.state == CellState::running && gone) cost.state = CellState::interrupted;
+    if (s.state == CellState::running && !gone) ++running_now;
+    costs.push_back(cost);
     if (s.state == CellState::running && !gone) {
       if (s.started_unix > 0) elapsed = format_duration(now_unix() - s.started_unix);  // so far
       // Where its run says it is; a run of an older build: the last line it logged.
@@ -117,6 +181,8 @@ int print_sweep_status(const Sweep& sweep) {
   for (auto state : {CellState::done, CellState::running, CellState::failed, CellState::interrupted, CellState::pending})
     std::printf(" %d %s", counts[state], state_name(state));
   std::printf("\n");
+  if (const std::string left = remaining_text(estimate_remaining(costs), running_now); !left.empty())
+    std::printf("%s\n", left.c_str());
   sweep.write_index();
   return 0;
 }
