@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 6
-state: state-6.pt
-models: models-6.pt
+epochs_done: 8
+state: state-8.pt
+models: models-8.pt
 model_pool: false
 phase: running

@@ -1,0 +1,5 @@
+format: 2
+epochs_done: 2
+state: state-2.pt
+model_pool: false
+phase: running
