@@ -152,6 +152,20 @@ TEST_F(SweepTest, SweepDirectoryRefusesAnotherSweepAndReopensTheSame) {
   EXPECT_NE(index.find("\n1,cells/001-seed-1,"), std::string::npos) << index;
 }
 
+// A sweep of listed cells alone: its directory's sweep.yaml says `grid: {}`, and the directory
+// reopens (sweep status, a resumed sweep) as it does with a grid.
+TEST_F(SweepTest, ASweepOfListedCellsAloneReopens) {
+  const auto spec = parse("base: a.yaml\ncells: [{seed: 0}, {seed: 1, eval_windows: 60}]\n");
+  const auto out = (dir_ / "sweep").string();
+  const Sweep first = open_sweep(spec, out, true, check_config);
+  const Sweep loaded = load_sweep(out);
+  EXPECT_EQ(names(loaded.cells), names(first.cells));
+  EXPECT_EQ(loaded.cells.size(), 2u);
+  EXPECT_NO_THROW(open_sweep(spec, out, true, check_config));
+  // An empty grid with nothing else to run is still refused.
+  EXPECT_NE(bad_input("base: a.yaml\ngrid: {}\n").find("field 'grid' = {}: must map at least one key"), std::string::npos);
+}
+
 TEST_F(SweepTest, SweepDirectoryKeepsItsConfigsAndMovesWithThem) {
   const auto spec = parse("grid: {config: [a.yaml, b.yaml], seed: [0]}\n");
   const fs::path out = dir_ / "sweep";

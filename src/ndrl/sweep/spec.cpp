@@ -92,7 +92,9 @@ SweepSpec parse_sweep_text(const std::string& yaml, const std::string& source, c
           "must be a plain name (it names the sweep directory)");
   if (spec.overrides && spec.overrides.IsMap() && spec.overrides[kConfigAxis])
     throw_bad_value("overrides.config", flow_text(spec.overrides[kConfigAxis]), "set the base config with `base:`");
-  if (spec.grid && !spec.grid.IsNull() && (!spec.grid.IsMap() || spec.grid.size() == 0))
+  // An empty grid beside listed cells is no grid (a sweep directory's sweep.yaml writes a sweep
+  // without one as `grid: {}`).
+  if (spec.grid && !spec.grid.IsNull() && (!spec.grid.IsMap() || (spec.grid.size() == 0 && spec.cells.size() == 0)))
     throw_bad_value("grid", flow_text(spec.grid), "must map at least one key to a list of values (e.g. grid: {seed: [0, 1]})");
   if (spec.grid && spec.grid.IsMap())
     for (const auto& item : spec.grid) {

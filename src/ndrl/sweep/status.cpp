@@ -92,12 +92,13 @@ std::string remaining_text(const RemainingWork& left, int running) {
               " at a time, as now";
   }
   if (!left.unmeasured.empty()) {
-    int n = 0;
+    int n = 0, listed = 0;
     std::string groups;
     for (const auto& [group, count] : left.unmeasured) {
       n += count;
-      groups += (groups.empty() ? "" : ", ") + group + " (" + std::to_string(count) + ")";
+      if (++listed <= 4) groups += (groups.empty() ? "" : ", ") + group + " (" + std::to_string(count) + ")";
     }
+    if (listed > 4) groups += " and " + std::to_string(listed - 4) + " more";
     text += std::string(text.empty() ? "left:" : ";") + " not estimated, " + std::to_string(n) + " cell" +
             (n == 1 ? "" : "s") + " with no finished seed of their config yet: " + groups;
   }
