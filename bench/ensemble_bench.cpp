@@ -132,6 +132,19 @@ void BM_TrainStep(benchmark::State& state) {
   report(state, flops, static_cast<double>(kMembers * batch), onednn_roofline(batch, 0, true));
 }
 
+// The Adam step of a training step alone (gradients set once): its share of BM_TrainStep.
+void BM_AdamStep(benchmark::State& state) {
+  auto model = make_model(0);
+  ndrl::train::EnsembleFitConfig cfg;
+  ndrl::train::EnsembleTrainer trainer(model, cfg);
+  auto gen = ndrl::nn::make_generator(5);
+  for (auto& p : model.parameters()) p.mutable_grad() = torch::randn(p.sizes(), gen) * 1e-3;
+  for (auto _ : state) trainer.optimizer().step();
+  std::int64_t n = 0;
+  for (const auto& p : model.parameters()) n += p.numel();
+  state.counters["params"] = static_cast<double>(n);
+}
+
 }  // namespace
 
 BENCHMARK(BM_PredictAll)
@@ -150,6 +163,7 @@ BENCHMARK(BM_SampleElite)
     ->Args({100000, 8192})
     ->Args({100000, 32768})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AdamStep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrainStep)->ArgNames({"batch"})->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
