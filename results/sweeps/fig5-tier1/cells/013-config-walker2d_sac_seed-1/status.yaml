@@ -6,21 +6,21 @@ state: running
 pid: 6216
 host: vm
 started_utc: 2026-12-18T01:01:37Z
-updated_utc: 2026-12-18T01:02:44Z
-updated_unix: 1797555764
+updated_utc: 2026-12-18T01:10:01Z
+updated_unix: 1797556201
 run_unit: epoch
 run_total: 20
-run_done: 2.2456
-run_rate_per_s: 0.033550961695682724
-run_eta_s: 529.17708174918289
+run_done: 12.819599999999999
+run_rate_per_s: 0.025487690737407646
+run_eta_s: 281.72030467481727
 run_eta_estimate: false
-phase: epoch 3/20 env steps
-phase_done: 1228
+phase: epoch 13/20 env steps
+phase_done: 4098
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 3/20 env steps: 1228/5000 steps (25%), 123 steps/s, elapsed 10s, ETA 31s; run: epoch 3/20, ETA 8m 49s"
-phase_rate_per_s: 122.80439015867297
-phase_eta_s: 30.715514283538869
-env_steps: 11225
-last_eval_return: 284.75480000177521
-last_eval_env_steps: 10000
+phase_line: "epoch 13/20 env steps: 4098/5000 steps (82%), 137 steps/s, elapsed 30s, ETA 7s; run: epoch 13/20, ETA 4m 42s"
+phase_rate_per_s: 136.59992476080342
+phase_eta_s: 6.6032247205074874
+env_steps: 63961
+last_eval_return: 632.45865782462499
+last_eval_env_steps: 60000

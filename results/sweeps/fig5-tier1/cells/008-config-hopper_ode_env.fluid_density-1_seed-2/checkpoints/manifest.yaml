@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 8
-state: state-8.pt
-models: models-8.pt
+epochs_done: 10
+state: state-10.pt
+models: models-10.pt
 model_pool: false
 phase: running

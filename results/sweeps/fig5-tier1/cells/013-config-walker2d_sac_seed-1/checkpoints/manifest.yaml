@@ -1,5 +1,5 @@
 format: 2
-epochs_done: 2
-state: state-2.pt
+epochs_done: 12
+state: state-12.pt
 model_pool: false
 phase: running
