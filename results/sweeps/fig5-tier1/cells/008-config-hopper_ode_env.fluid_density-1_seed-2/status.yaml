@@ -6,21 +6,21 @@ state: running
 pid: 30880
 host: vm
 started_utc: 2026-12-18T00:18:13Z
-updated_utc: 2026-12-18T01:10:01Z
-updated_unix: 1797556201
+updated_utc: 2026-12-18T01:16:52Z
+updated_unix: 1797556612
 run_unit: epoch
 run_total: 20
-run_done: 10.4712
-run_rate_per_s: 0.0030474431986232185
-run_eta_s: 3126.8179188064755
+run_done: 12.8812
+run_rate_per_s: 0.0033758170509143445
+run_eta_s: 2108.7635652743279
 run_eta_estimate: false
-phase: epoch 11/20 env steps
-phase_done: 2356
+phase: epoch 13/20 env steps
+phase_done: 4406
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 11/20 env steps: 2356/5000 steps (47%), 21.4 steps/s, elapsed 1m 50s, ETA 2m 04s; run: epoch 11/20, ETA 52m 07s"
-phase_rate_per_s: 21.38501529618776
-phase_eta_s: 123.63797562825862
-env_steps: 51993
-last_eval_return: 445.7574193607968
-last_eval_env_steps: 50000
+phase_line: "epoch 13/20 env steps: 4406/5000 steps (88%), 29.5 steps/s, elapsed 2m 29s, ETA 20s; run: epoch 13/20, ETA 35m 09s"
+phase_rate_per_s: 29.508762477124314
+phase_eta_s: 20.129614058213342
+env_steps: 64295
+last_eval_return: 804.37785910469427
+last_eval_env_steps: 60000

@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 10
-state: state-10.pt
-models: models-10.pt
+epochs_done: 12
+state: state-12.pt
+models: models-12.pt
 model_pool: false
 phase: running
