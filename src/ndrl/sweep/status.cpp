@@ -1,8 +1,8 @@
 #include "ndrl/sweep/status.hpp"
 
 #include <cstdio>
-#include <fstream>
 #include <ctime>
+#include <fstream>
 #include <map>
 #include <optional>
 
