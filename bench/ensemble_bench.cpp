@@ -112,9 +112,10 @@ void BM_SampleElite(benchmark::State& state) {
          onednn_roofline((per_group + 4) / 5, 0, false));
 }
 
-// args: batch per member
+// args: batch per member, manual gradients (0: autograd)
 void BM_TrainStep(benchmark::State& state) {
   const auto batch = state.range(0);
+  const bool manual = state.range(1) != 0;
   auto model = make_model(0);
   ndrl::train::EnsembleFitConfig cfg;
   cfg.batch = static_cast<int>(batch);
@@ -123,9 +124,13 @@ void BM_TrainStep(benchmark::State& state) {
   const auto x = torch::randn({kMembers, batch, kObs + kAct}, gen);
   const auto y = torch::randn({kMembers, batch, 1 + kObs}, gen);
   for (auto _ : state) {
-    auto loss = model.training_loss(x, y);
-    trainer.optimizer().zero_grad();
-    loss.backward();
+    if (manual) {
+      model.loss_and_gradients(x, y);
+    } else {
+      auto loss = model.training_loss(x, y);
+      trainer.optimizer().zero_grad();
+      loss.backward();
+    }
     trainer.optimizer().step();
   }
   const double flops = 2.0 * kMembers * batch * (3.0 * macs_per_row() - kWidths[0] * kWidths[1]);
@@ -164,7 +169,13 @@ BENCHMARK(BM_SampleElite)
     ->Args({100000, 32768})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AdamStep)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TrainStep)->ArgNames({"batch"})->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrainStep)
+    ->ArgNames({"batch", "manual"})
+    ->Args({128, 0})
+    ->Args({128, 1})
+    ->Args({256, 0})
+    ->Args({256, 1})
+    ->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   ndrl::configure_runtime(1);

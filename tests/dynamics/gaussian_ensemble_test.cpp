@@ -670,7 +670,7 @@ TEST(EnsembleFit, ModelAndOptimizerCheckpointResumesTheSameTraining) {
 // at the worst of the grid points, checked inside [-1.8, 1.8] where neighbours exist on both
 // sides. The mean's error from the same pooling has sd sigma / sqrt(200) = 0.07 sigma: bound
 // 0.5 sigma(x). Observed over seeds 40..45: worst sd error 0.08-0.15, mean error <= 0.21 sigma.
-TEST(GaussianEnsemble, LearnsHeteroscedasticNoiseWithinQuarter) {
+void learns_heteroscedastic_noise(bool manual_gradients) {
   auto gen = nn::make_generator(40);
   const std::int64_t n = 5000;
   const auto x = torch::rand({n, 1}, gen) * 4.0 - 2.0;
@@ -684,6 +684,7 @@ TEST(GaussianEnsemble, LearnsHeteroscedasticNoiseWithinQuarter) {
   fit.lr = 3e-3;
   fit.max_stall = 1000;  // train for the epoch cap: the stopping rule looks at the means only
   fit.max_epochs = 100;
+  fit.manual_gradients = manual_gradients;
   EnsembleTrainer trainer(model, fit);
   trainer.fit(make_ensemble_data(x, act, reward, x + y), gen);
 
@@ -701,6 +702,50 @@ TEST(GaussianEnsemble, LearnsHeteroscedasticNoiseWithinQuarter) {
   const auto mean = pred.mean.index_select(0, model.elite_index()).mean(0).select(1, 1);
   const auto mean_rel = ((mean - torch::sin(grid).squeeze(1)).abs() / sigma(grid).squeeze(1)).max().item<double>();
   EXPECT_LT(mean_rel, 0.5);
+}
+
+TEST(GaussianEnsemble, LearnsHeteroscedasticNoiseWithinQuarter) { learns_heteroscedastic_noise(false); }
+TEST(GaussianEnsemble, LearnsHeteroscedasticNoiseWithinQuarterWithManualGradients) { learns_heteroscedastic_noise(true); }
+
+// The backward pass written out against autograd's, at a small size and at MBPO's (4 x 200).
+TEST(GaussianEnsemble, ManualGradientsMatchAutograd) {
+  for (const auto& hidden : {std::vector<int>{32, 32}, std::vector<int>{200, 200, 200, 200}}) {
+    auto gen = nn::make_generator(12);
+    auto cfg = small_config(hidden);
+    cfg.weight_decay.assign(hidden.size() + 1, 1e-3);  // large enough to matter in the gradient
+    GaussianEnsemble model({5, 2, 0.0}, cfg, gen);
+    // Larger biases than the init's zeros, so that the soft bounds bend.
+    for (auto& b : model.biases()) {
+      torch::NoGradGuard no_grad;
+      b.normal_(0.0, 0.5, gen);
+    }
+    const auto x = torch::randn({7, 64, 7}, gen);
+    const auto y = torch::randn({7, 64, 6}, gen) * 2.0;
+    ASSERT_TRUE(model.manual_gradients_supported());
+    for (auto& p : model.parameters()) p.mutable_grad() = torch::Tensor();
+    const auto loss = model.training_loss(x, y);
+    loss.backward();
+    std::vector<torch::Tensor> autograd;
+    for (const auto& p : model.parameters()) autograd.push_back(p.grad().clone());
+    const auto manual_loss = model.loss_and_gradients(x, y);
+    EXPECT_NEAR(manual_loss.item<double>(), loss.item<double>(), 1e-5 * std::abs(loss.item<double>()));
+    const auto params = model.parameters();
+    ASSERT_EQ(params.size(), autograd.size());
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      const double scale = autograd[i].abs().max().item<double>();
+      ASSERT_GT(scale, 0.0) << i;
+      EXPECT_LT(max_abs_diff(params[i].grad(), autograd[i]), 1e-4 * scale) << "parameter " << i << ", hidden "
+                                                                            << hidden.size();
+    }
+  }
+  // What it does not cover, it says.
+  auto gen = nn::make_generator(13);
+  auto relu = small_config();
+  relu.activation = nn::Activation::relu;
+  EXPECT_FALSE(GaussianEnsemble({3, 1, 0.0}, relu, gen).manual_gradients_supported());
+  GaussianEnsemble frozen({3, 1, 0.0}, small_config(), gen);
+  frozen.freeze_except_output_layer();
+  EXPECT_FALSE(frozen.manual_gradients_supported());
 }
 
 }  // namespace

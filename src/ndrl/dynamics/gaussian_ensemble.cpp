@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ndrl/core/config.hpp"
+#include "ndrl/core/error.hpp"
 #include "ndrl/nn/fused.hpp"
 
 namespace ndrl::dynamics {
@@ -271,6 +272,63 @@ std::int64_t GaussianEnsemble::fused_plans_built() const {
   std::int64_t total = 0;
   for (const auto& f : fused_) total += f->plans_built();
   return total;
+}
+
+bool GaussianEnsemble::manual_gradients_supported() const {
+  if (activation_ != nn::Activation::silu || config_.learnable_bounds) return false;
+  for (std::size_t l = 0; l < weights_.size(); ++l)
+    if (!weights_[l].requires_grad() || !biases_[l].requires_grad()) return false;
+  return true;
+}
+
+at::Tensor GaussianEnsemble::loss_and_gradients(const at::Tensor& scaled, const at::Tensor& targets) {
+  if (!manual_gradients_supported())
+    throw Error(ExitCode::failure, "ensemble: manual gradients need SiLU layers, frozen bounds and all layers trained");
+  torch::NoGradGuard no_grad;
+  const std::size_t last = weights_.size() - 1;
+  const std::int64_t d = output_dim();
+  // Forward, keeping each layer's input and each hidden layer's pre-activation.
+  std::vector<at::Tensor> inputs(last + 1), pre(last);
+  at::Tensor h = scaled;  // [E, m, in]
+  for (std::size_t l = 0; l <= last; ++l) {
+    inputs[l] = h;
+    const auto z = torch::baddbmm(biases_[l], h, weights_[l]);  // [E, m, out]
+    if (l < last) {
+      pre[l] = z;
+      h = torch::silu(z);
+    } else {
+      h = z;
+    }
+  }
+  const auto mean = h.slice(-1, 0, d);
+  const auto raw = h.slice(-1, d, 2 * d);
+  const auto a = max_logvar_ - raw;
+  const auto upper = max_logvar_ - torch::softplus(a);
+  const auto b = upper - min_logvar_;
+  const auto lv = min_logvar_ + torch::softplus(b);
+  const auto inv_var = torch::exp(-lv);
+  const auto err = mean - targets;
+  const auto weighted_sq = err * err * inv_var;
+  const double n = static_cast<double>(mean.size(1) * d);  // the per-member mean's count
+  auto loss = (weighted_sq.mean({1, 2}) + lv.mean({1, 2})).sum() + weight_decay_loss();
+  // Backward: d/dmean = 2 err / var / n; d/dlv = (1 - err^2 / var) / n, through both softplus
+  // bounds (d softplus(x)/dx = sigmoid(x)).
+  const auto d_mean = err * inv_var * (2.0 / n);
+  const auto d_lv = (1.0 - weighted_sq) * (1.0 / n);
+  const auto d_raw = d_lv * torch::sigmoid(b) * torch::sigmoid(a);
+  at::Tensor dz = torch::cat({d_mean, d_raw}, -1);  // [E, m, 2 d]
+  for (std::size_t l = last + 1; l-- > 0;) {
+    auto dw = torch::bmm(inputs[l].transpose(1, 2), dz);  // [E, in, out]
+    dw.add_(weights_[l], config_.weight_decay[l]);        // d/dW of wd/2 ||W||^2
+    weights_[l].mutable_grad() = dw;
+    biases_[l].mutable_grad() = dz.sum(1, /*keepdim=*/true);
+    if (l == 0) break;
+    const auto dh = torch::bmm(dz, weights_[l].transpose(1, 2));  // [E, m, in_l]
+    // silu'(z) = s (1 + z (1 - s)), s = sigmoid(z)
+    const auto s_z = torch::sigmoid(pre[l - 1]);
+    dz = dh * s_z * (1.0 + pre[l - 1] * (1.0 - s_z));
+  }
+  return loss;
 }
 
 at::Tensor GaussianEnsemble::holdout_mse(const at::Tensor& scaled, const at::Tensor& targets, std::int64_t chunk) {

@@ -145,6 +145,13 @@ class GaussianEnsemble : public TransitionModel {
   // over batch and dims of (mu - y)^2 exp(-lv) plus the mean of lv, summed over members, plus
   // the weight decay (and the bound term when the bounds are learnable).
   at::Tensor training_loss(const at::Tensor& scaled, const at::Tensor& targets);
+  // The same loss and its gradient without autograd: the backward pass written out as batched
+  // products (the products and element-wise work of autograd's, without its graph). Sets every
+  // parameter's .grad to its gradient and returns the loss (a scalar). For SiLU hidden layers,
+  // frozen log-variance bounds and every parameter trained (manual_gradients_supported()); the
+  // gradients agree with autograd's to float rounding, not bit for bit.
+  at::Tensor loss_and_gradients(const at::Tensor& scaled, const at::Tensor& targets);
+  bool manual_gradients_supported() const;
   at::Tensor weight_decay_loss() const;
   // Per-member MSE of the means alone, averaged over rows and all 1 + S dims, on scaled inputs
   // [N, in] and targets [N, 1 + S], in chunks of `chunk` rows, without gradients: [E] double.

@@ -145,6 +145,7 @@ EnsembleFitReport EnsembleTrainer::fit_split(const dynamics::EnsembleData& train
     }
   }
   const auto long_opts = torch::TensorOptions().dtype(torch::kLong).device(x_train.device());
+  const bool manual = config_.manual_gradients && model_.manual_gradients_supported();
   // Without an epoch budget the fit runs until its holdout stops improving: no total to show.
   progress::Phase bar(phase + " fit", config_.max_epochs, "epochs", progress::Share::none, first_epoch);
   for (int epoch = first_epoch; !finished && (config_.max_epochs == 0 || epoch < config_.max_epochs); ++epoch) {
@@ -157,14 +158,17 @@ EnsembleFitReport EnsembleTrainer::fit_split(const dynamics::EnsembleData& train
     for (std::int64_t b = 0; b < n; b += config_.batch) {
       const auto rows = order.slice(1, b, std::min<std::int64_t>(b + config_.batch, n)).reshape({-1});  // [E * m]
       const std::int64_t m = rows.size(0) / members;
-      const auto loss = model_.training_loss(x_train.index_select(0, rows).view({members, m, in}),
-                                             train.targets.index_select(0, rows).view({members, m, out}));
+      const auto x = x_train.index_select(0, rows).view({members, m, in});
+      const auto y = train.targets.index_select(0, rows).view({members, m, out});
+      const auto loss = manual ? model_.loss_and_gradients(x, y) : model_.training_loss(x, y);
       const double value = loss.item<double>();
       if (!std::isfinite(value))
         throw Error(ExitCode::failure, phase + ": ensemble loss is " + std::to_string(value) + " at epoch " +
                                            std::to_string(epoch) + ", batch " + std::to_string(batches));
-      optimizer_->zero_grad();
-      loss.backward();
+      if (!manual) {
+        optimizer_->zero_grad();
+        loss.backward();
+      }
       optimizer_->step();
       loss_sum += value;
       ++batches;

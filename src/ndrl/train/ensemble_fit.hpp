@@ -27,6 +27,10 @@ struct EnsembleFitConfig {
   int max_stall = 5;                    // stop once the no-improvement counter exceeds this
   int max_epochs = 0;                   // 0 = no cap (the reference)
   bool restore_best = false;            // a true restore of each member's best weights; false = reference
+  // Each batch's gradient from GaussianEnsemble::loss_and_gradients (the backward pass written
+  // out) instead of autograd: faster, equal to float rounding, not bit for bit; false = autograd.
+  // Where the model cannot (other activations, learnable bounds, frozen layers) autograd is used.
+  bool manual_gradients = false;
 
   template <class V>
   void fields(V& v) {
@@ -37,6 +41,7 @@ struct EnsembleFitConfig {
     v("max_stall", max_stall);
     v("max_epochs", max_epochs);
     v("restore_best", restore_best);
+    v("manual_gradients", manual_gradients);
   }
   void validate(const std::string& prefix) const;
 };
