@@ -6,21 +6,21 @@ state: running
 pid: 30880
 host: vm
 started_utc: 2026-12-18T00:18:13Z
-updated_utc: 2026-12-18T01:16:52Z
-updated_unix: 1797556612
+updated_utc: 2026-12-18T01:43:06Z
+updated_unix: 1797558186
 run_unit: epoch
 run_total: 20
-run_done: 12.8812
-run_rate_per_s: 0.0033758170509143445
-run_eta_s: 2108.7635652743279
+run_done: 16.1614
+run_rate_per_s: 0.0029766726331598415
+run_eta_s: 1289.5606850543024
 run_eta_estimate: false
-phase: epoch 13/20 env steps
-phase_done: 4406
+phase: epoch 17/20 env steps
+phase_done: 807
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 13/20 env steps: 4406/5000 steps (88%), 29.5 steps/s, elapsed 2m 29s, ETA 20s; run: epoch 13/20, ETA 35m 09s"
-phase_rate_per_s: 29.508762477124314
-phase_eta_s: 20.129614058213342
-env_steps: 64295
-last_eval_return: 804.37785910469427
-last_eval_env_steps: 60000
+phase_line: "epoch 17/20 env steps: 807/5000 steps (16%), 27.7 steps/s, elapsed 29s, ETA 2m 31s; run: epoch 17/20, ETA 21m 30s"
+phase_rate_per_s: 27.743514169165277
+phase_eta_s: 151.13442278556724
+env_steps: 80768
+last_eval_return: 1063.9642438443641
+last_eval_env_steps: 80000

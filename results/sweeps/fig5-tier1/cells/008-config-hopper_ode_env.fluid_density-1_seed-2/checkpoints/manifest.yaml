@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 12
-state: state-12.pt
-models: models-12.pt
+epochs_done: 16
+state: state-16.pt
+models: models-16.pt
 model_pool: false
 phase: running
