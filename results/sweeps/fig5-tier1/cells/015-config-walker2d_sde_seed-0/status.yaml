@@ -6,19 +6,21 @@ state: running
 pid: 12589
 host: vm
 started_utc: 2026-12-18T01:40:46Z
-updated_utc: 2026-12-18T01:43:15Z
-updated_unix: 1797558195
+updated_utc: 2026-12-18T01:56:20Z
+updated_unix: 1797558980
 run_unit: epoch
 run_total: 20
-run_done: 0.36099999999999999
-run_rate_per_s: 0.0024271358162838937
-run_eta_s: 8091.4301821266081
-run_eta_estimate: true
-phase: epoch 1/20 env steps
-phase_done: 1805
+run_done: 3.8273999999999999
+run_rate_per_s: 0.0041017591010636028
+run_eta_s: 3942.8449115420694
+run_eta_estimate: false
+phase: epoch 4/20 env steps
+phase_done: 4137
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 1/20 env steps: 1805/5000 steps (36%), 22.5 steps/s, elapsed 1m 20s, ETA 2m 22s; run: epoch 1/20, ETA 2h 14m (estimate until one epoch has finished)"
-phase_rate_per_s: 22.521371603773193
-phase_eta_s: 141.86524942666969
-env_steps: 1709
+phase_line: "epoch 4/20 env steps: 4137/5000 steps (83%), 24.3 steps/s, elapsed 2m 50s, ETA 36s; run: epoch 4/20, ETA 1h 05m"
+phase_rate_per_s: 24.282649106270238
+phase_eta_s: 35.539779709502831
+env_steps: 19120
+last_eval_return: 312.25277662575883
+last_eval_env_steps: 15000

@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 0
-state: state-0.pt
-models: models-0.pt
+epochs_done: 3
+state: state-3.pt
+models: models-3.pt
 model_pool: false
 phase: running
