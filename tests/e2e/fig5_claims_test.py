@@ -42,6 +42,10 @@ CURVES = {
 }
 SECONDS = {("hopper", "sac"): 10, ("hopper", "ode"): 20, ("hopper", "lsde"): 30, ("hopper", "sde"): 40,
            ("hopper", "mbpo"): 180, ("walker2d", "sac"): 10, ("walker2d", "lsde"): 5, ("walker2d", "mbpo"): 60}
+# peak resident memory (MiB) at the last epoch; hopper's runs of the other methods record none
+PEAK_RSS = {("hopper-no-pos", "mbpo"): 3000.0, ("hopper-no-pos", "sac"): 500.0, ("hopper-no-pos", "sde"): 1000.0,
+            ("hopper-no-pos", "lsde"): 1200.0, ("walker2d", "mbpo"): 1500.0, ("walker2d", "lsde"): 900.0,
+            ("hopper", "mbpo"): 2000.0}
 # energy distance at 20, 60 and 100% of the window
 ENERGY = {("hopper", "sde"): (0.1, 0.1, 0.1), ("hopper", "ode"): (0.3, 0.3, 0.3),
           ("hopper-no-pos", "lsde"): (0.1, 0.2, 0.3), ("hopper-no-pos", "sde"): (0.2, 0.1, 0.4)}
@@ -87,6 +91,12 @@ EXPECTED = {
     "hopper no-vel: L-SDE is the best-performing method": ("not measured", ["no L-SDE run on hopper no-vel"]),
     "hopper no-vel: MBPO fails completely": ("not measured", ["no MBPO run on hopper no-vel"]),
     "every run evaluates once per epoch": ("holds", ["33 of 33 runs"]),  # the finished cells
+    # MBPO 3000 MiB against 1200, 1000 and 500: at least 2.5x each
+    "hopper no-pos: MBPO uses several times the memory": (
+        "holds", ["MBPO 3000 MiB; L-SDE 1200 MiB (MBPO 2.5x), N-SDE 1000 MiB (MBPO 3.0x), SAC 500 MiB (MBPO 6.0x)"]),
+    # 1500 against 900: 1.7x
+    "walker2d: MBPO uses several times the memory": ("undecided (between 1.5x and 2x of some method)", ["(MBPO 1.7x)"]),
+    "hopper: MBPO uses several times the memory": ("not measured", ["no peak memory recorded for any other method"]),
 }
 
 # (setting, method) -> (n_seeds, planned, final mean, final std, IQM) from the curves above.
@@ -163,6 +173,9 @@ def make_run(path, folder, method, seed, curve):
         model = 0.0 if method == "sac" else (50.0 if method == "mbpo" else 1.0) * (10 if i == 2 else 1)
         metrics += (f"{s},time,epoch_seconds,{epoch}\n{s},time,model_seconds,{model}\n"
                     f"{s},time,seconds_per_1000_steps,{(epoch - model) / 5}\n")
+    if (folder, method) in PEAK_RSS:
+        metrics += "".join(f"{s},time,peak_rss_mib,{PEAK_RSS[(folder, method)] * (i + 1) / len(curve)}\n"
+                           for i, s in enumerate(STEPS[:len(curve)]))  # the peak grows to its value
     write(os.path.join(path, "metrics.csv"), metrics)
     if (folder, method) in ENERGY:
         lines = ["source,window,fraction,t,energy_distance,obs_0,obs_1,obs_2"]

@@ -194,6 +194,7 @@ class Run:
         # GAN's 5,000 iterations): "whole" from epoch_seconds (model training and evaluation
         # included), "stepping" from seconds_per_1000_steps (model training excluded).
         self.seconds = {"whole": [], "stepping": []}
+        self.peak_rss_mib = None  # the run's peak resident memory (builds since 2026-12-18 log it)
         path_m = os.path.join(path, "metrics.csv")
         if os.path.exists(path_m):
             epoch_s, stepping = {}, {}
@@ -202,6 +203,8 @@ class Run:
                     epoch_s[int(r["step"])] = float(r["value"])
                 elif r["phase"] == "time" and r["metric"] == "seconds_per_1000_steps":
                     stepping[int(r["step"])] = float(r["value"])
+                elif r["phase"] == "time" and r["metric"] == "peak_rss_mib":
+                    self.peak_rss_mib = max(self.peak_rss_mib or 0.0, float(r["value"]))
             steps = sorted(epoch_s)
             whole = [1000.0 * epoch_s[s] / (s - p) for p, s in zip([0] + steps, steps) if s > p]
             self.seconds["whole"] = whole[1:] if len(whole) > 1 else whole
@@ -877,6 +880,29 @@ def claims_of(groups, run_dirs):
                                (f" [{stepping[m]:.1f} s]" if stepping.get(m) is not None else "")
                                for m in sorted(timed, key=lambda m: whole[m])) +
                      (f"; out of order: {'; '.join(wrong)}" if wrong else ""))
+
+    # §10: MBPO's memory against the other methods of its setting (peak resident memory)
+    for name in names:
+        s = at(name)
+        if not s.has("mbpo"):
+            continue
+        claim = (f"{name}: MBPO uses several times the memory of the other methods (peak resident memory at least "
+                 "2x each; the paper: about 3x, §10)")
+        peak = {m: [r.peak_rss_mib for r in s.groups[m].runs if r.peak_rss_mib] for m in s.measured()}
+        peak = {m: float(np.mean(v)) for m, v in peak.items() if v}
+        others = [m for m in peak if m != "mbpo"]
+        if "mbpo" not in peak or not others:
+            claims.not_measured(claim, "no peak memory recorded for " + (
+                "MBPO" if "mbpo" not in peak else "any other method") + f" on {name} (runs of builds before 2026-12-18 "
+                "do not record it)")
+            continue
+        ratios = {m: peak["mbpo"] / peak[m] for m in others}
+        holds = True if min(ratios.values()) >= 2.0 else False if max(ratios.values()) < 1.5 else None
+        claims.check(claim, holds,
+                     "peak resident memory of the run's process, mean over seeds: MBPO " + f"{peak['mbpo']:.0f} MiB; " +
+                     ", ".join(f"{NAMES.get(m, m)} {peak[m]:.0f} MiB (MBPO {ratios[m]:.1f}x)"
+                               for m in sorted(others, key=lambda m: -peak[m])),
+                     undecided="undecided (between 1.5x and 2x of some method)")
 
     # §14 item 8: the evaluation schedule
     runs = [r for g in groups.values() for r in g.runs]

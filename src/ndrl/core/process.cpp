@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -141,6 +142,12 @@ ProcessResult run_process(const std::vector<std::string>& argv, bool capture) {
     result.exit_code = WEXITSTATUS(status);
   }
   return result;
+}
+
+double peak_rss_mib() {
+  struct rusage usage {};
+  if (::getrusage(RUSAGE_SELF, &usage) != 0) return 0.0;
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: KiB
 }
 
 }  // namespace ndrl

@@ -36,4 +36,7 @@ pid_t spawn_logged(const std::vector<std::string>& argv, const std::filesystem::
 // shell) are skipped: a program is never picked up from wherever ndrl happens to run.
 std::filesystem::path find_program(const std::string& name);
 
+// This process's peak resident memory so far (getrusage's ru_maxrss), in MiB.
+double peak_rss_mib();
+
 }  // namespace ndrl

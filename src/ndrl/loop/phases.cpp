@@ -10,6 +10,7 @@
 #include "ndrl/core/csv.hpp"
 #include "ndrl/core/files.hpp"
 #include "ndrl/core/log.hpp"
+#include "ndrl/core/process.hpp"
 #include "ndrl/core/progress.hpp"
 #include "ndrl/envs/registry.hpp"
 #include "ndrl/envs/tensor_io.hpp"
@@ -302,6 +303,8 @@ void finish_epoch(RunState& s, const RunDir& dir, int epoch, Clock::time_point s
   s.metrics.add(at, "time", "epoch_seconds", epoch_s);
   s.metrics.add(at, "time", "model_seconds", model_s);
   s.metrics.add(at, "time", "seconds_per_1000_steps", 1000.0 * (epoch_s - model_s) / s.config.epoch_length);
+  // Peak resident memory of the process so far (since it started: a resumed run counts afresh).
+  s.metrics.add(at, "time", "peak_rss_mib", peak_rss_mib());
   logger()->info("epoch {}/{}: {} env steps, eval return {:.1f} ({:.0f} s, of which model training {:.0f} s)",
                  epoch + 1, s.config.epochs, at, mean_return, epoch_s, model_s);
   s.progress.epochs_done = epoch + 1;
