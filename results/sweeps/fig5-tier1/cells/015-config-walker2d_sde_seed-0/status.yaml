@@ -6,21 +6,21 @@ state: running
 pid: 12589
 host: vm
 started_utc: 2026-12-18T01:40:46Z
-updated_utc: 2026-12-18T01:56:20Z
-updated_unix: 1797558980
+updated_utc: 2026-12-18T02:13:54Z
+updated_unix: 1797560034
 run_unit: epoch
 run_total: 20
-run_done: 3.8273999999999999
-run_rate_per_s: 0.0041017591010636028
-run_eta_s: 3942.8449115420694
+run_done: 5.3864000000000001
+run_rate_per_s: 0.0027100843613971897
+run_eta_s: 5392.3044640816743
 run_eta_estimate: false
-phase: epoch 4/20 env steps
-phase_done: 4137
+phase: epoch 6/20 env steps
+phase_done: 1932
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 4/20 env steps: 4137/5000 steps (83%), 24.3 steps/s, elapsed 2m 50s, ETA 36s; run: epoch 4/20, ETA 1h 05m"
-phase_rate_per_s: 24.282649106270238
-phase_eta_s: 35.539779709502831
-env_steps: 19120
-last_eval_return: 312.25277662575883
-last_eval_env_steps: 15000
+phase_line: "epoch 6/20 env steps: 1932/5000 steps (39%), 3.69 steps/s, elapsed 8m 43s, ETA 13m 51s; run: epoch 6/20, ETA 1h 29m"
+phase_rate_per_s: 3.692424510612748
+phase_eta_s: 830.89037871511516
+env_steps: 26753
+last_eval_return: 408.05039007832778
+last_eval_env_steps: 25000

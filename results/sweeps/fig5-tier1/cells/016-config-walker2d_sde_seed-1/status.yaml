@@ -6,19 +6,21 @@ state: running
 pid: 12838
 host: vm
 started_utc: 2026-12-18T01:54:02Z
-updated_utc: 2026-12-18T01:56:23Z
-updated_unix: 1797558983
+updated_utc: 2026-12-18T02:13:54Z
+updated_unix: 1797560034
 run_unit: epoch
 run_total: 20
-run_done: 0.33660000000000001
-run_rate_per_s: 0.0024079865096224302
-run_eta_s: 8165.9095353832363
-run_eta_estimate: true
-phase: epoch 1/20 env steps
-phase_done: 1683
+run_done: 1.9306000000000001
+run_rate_per_s: 0.0016208446714694109
+run_eta_s: 11148.137954279608
+run_eta_estimate: false
+phase: epoch 2/20 env steps
+phase_done: 4653
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 1/20 env steps: 1683/5000 steps (34%), 24.0 steps/s, elapsed 1m 10s, ETA 2m 18s; run: epoch 1/20, ETA 2h 16m (estimate until one epoch has finished)"
-phase_rate_per_s: 23.998979499394995
-phase_eta_s: 138.21421032021883
-env_steps: 1669
+phase_line: "epoch 2/20 env steps: 4653/5000 steps (93%), 5.75 steps/s, elapsed 13m 30s, ETA 1m 00s; run: epoch 2/20, ETA 3h 05m"
+phase_rate_per_s: 5.7479096573542821
+phase_eta_s: 60.36977278444585
+env_steps: 9553
+last_eval_return: 226.27473960762416
+last_eval_env_steps: 5000

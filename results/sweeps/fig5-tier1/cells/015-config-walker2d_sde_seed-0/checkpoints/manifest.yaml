@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 3
-state: state-3.pt
-models: models-3.pt
+epochs_done: 5
+state: state-5.pt
+models: models-5.pt
 model_pool: false
 phase: running
