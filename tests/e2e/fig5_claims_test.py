@@ -239,6 +239,9 @@ def check_table(figures):
         fail(f"table: hopper SAC interval [{sac['iqm_low']}, {sac['iqm_high']}]")
     if sac["s_per_1000_steps"] != "10.0" or rows[("hopper", "MBPO")]["s_per_1000_steps_no_model"] != "170.0":
         fail(f"table: wall times {sac['s_per_1000_steps']}, {rows[('hopper', 'MBPO')]['s_per_1000_steps_no_model']}")
+    peak = rows[("hopper no-pos", "MBPO")]["peak_rss_mib"], rows[("hopper", "SAC")]["peak_rss_mib"]
+    if peak != ("3000", ""):
+        fail(f"table: peak memory {peak}, want 3000 and nothing (not recorded)")
     print(f"ok: table ({len(rows)} rows)")
 
 

@@ -557,7 +557,7 @@ def draw_predictions(groups, out):
 
 TABLE_HEADER = ["setting", "method", "n_seeds", "planned_seeds", "env_steps", "final_mean", "final_std", "iqm",
                 "iqm_low", "iqm_high", "curve_mean", "final_episode_length", "s_per_1000_steps",
-                "s_per_1000_steps_no_model", "missing"]
+                "s_per_1000_steps_no_model", "peak_rss_mib", "missing"]
 
 
 def table_rows(groups, resamples, confidence):
@@ -566,35 +566,38 @@ def table_rows(groups, resamples, confidence):
         g = groups[(setting, method)]
         missing = missing_text(g.missing)
         if not g.runs:
-            rows.append([setting, NAMES.get(method, method), 0, g.planned] + [""] * 10 + [missing])
+            rows.append([setting, NAMES.get(method, method), 0, g.planned] + [""] * 11 + [missing])
             continue
         steps = g.steps()
         finals = g.per_seed(steps)[:, -1]
         estimate, low, high = iqm_interval(finals, resamples, confidence)
         whole = median([v for r in g.runs for v in r.seconds["whole"]])
         stepping = median([v for r in g.runs for v in r.seconds["stepping"]])
+        peaks = [r.peak_rss_mib for r in g.runs if r.peak_rss_mib]  # builds since 2026-12-18
         rows.append([setting, NAMES.get(method, method), g.n, g.planned, steps[-1], f"{finals.mean():.1f}",
                      f"{finals.std():.1f}", f"{estimate:.1f}", f"{low:.1f}", f"{high:.1f}",
                      f"{g.per_seed(steps).mean():.1f}", f"{np.mean([r.lengths[steps[-1]] for r in g.runs]):.0f}",
-                     "" if whole is None else f"{whole:.1f}", "" if stepping is None else f"{stepping:.1f}", missing])
+                     "" if whole is None else f"{whole:.1f}", "" if stepping is None else f"{stepping:.1f}",
+                     f"{np.mean(peaks):.0f}" if peaks else "", missing])
     return rows
 
 
 def write_table(rows, out, resamples, confidence):
     write_csv_atomic(os.path.join(out, "fig5_table.csv"), TABLE_HEADER, rows)
     lines = [f"| setting | method | seeds | env steps | final return (mean ± std) | IQM [{confidence:.0%} bootstrap "
-             "interval] | s per 1,000 env steps |", "|---|---|---|---|---|---|---|"]
+             "interval] | s per 1,000 env steps | peak memory (MiB) |", "|---|---|---|---|---|---|---|---|"]
     for r in rows:
         seeds = f"{r[2]}" + (f" of {r[3]}" if r[3] != r[2] else "")
         if not r[2]:
-            lines.append(f"| {r[0]} | {r[1]} | 0 of {r[3]} | | not measured | | |")
+            lines.append(f"| {r[0]} | {r[1]} | 0 of {r[3]} | | not measured | | | |")
             continue
         lines.append(f"| {r[0]} | {r[1]} | {seeds} | {int(r[4]):,} | {float(r[5]):.0f} ± {float(r[6]):.0f} | "
-                     f"{float(r[7]):.0f} [{float(r[8]):.0f}, {float(r[9]):.0f}] | {r[12]} |")
+                     f"{float(r[7]):.0f} [{float(r[8]):.0f}, {float(r[9]):.0f}] | {r[12]} | {r[14]} |")
     lines += ["", f"Final return: the mean evaluation return (25 episodes) at the last evaluation every seed reached; "
                   f"std over seeds (population); IQM over seeds with a percentile bootstrap interval ({resamples} "
                   "resamples). Wall time: median over the epochs after the first, whole epoch (model training and "
-                  "evaluation included)."]
+                  "evaluation included). Peak memory: the run's process, mean over seeds (runs of builds before "
+                  "2026-12-18 do not record it)."]
     _write_atomic(os.path.join(out, "fig5_table.md"), "\n".join(lines) + "\n")
     print(os.path.join(out, "fig5_table.csv"))
 
