@@ -6,21 +6,21 @@ state: running
 pid: 12838
 host: vm
 started_utc: 2026-12-18T01:54:02Z
-updated_utc: 2026-12-18T02:13:54Z
-updated_unix: 1797560034
+updated_utc: 2026-12-18T02:18:53Z
+updated_unix: 1797560333
 run_unit: epoch
 run_total: 20
-run_done: 1.9306000000000001
-run_rate_per_s: 0.0016208446714694109
-run_eta_s: 11148.137954279608
+run_done: 2.8007999999999997
+run_rate_per_s: 0.0018796228829091315
+run_eta_s: 9150.346144637504
 run_eta_estimate: false
-phase: epoch 2/20 env steps
-phase_done: 4653
+phase: epoch 3/20 env steps
+phase_done: 4004
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 2/20 env steps: 4653/5000 steps (93%), 5.75 steps/s, elapsed 13m 30s, ETA 1m 00s; run: epoch 2/20, ETA 3h 05m"
-phase_rate_per_s: 5.7479096573542821
-phase_eta_s: 60.36977278444585
-env_steps: 9553
-last_eval_return: 226.27473960762416
-last_eval_env_steps: 5000
+phase_line: "epoch 3/20 env steps: 4004/5000 steps (80%), 14.8 steps/s, elapsed 4m 31s, ETA 1m 07s; run: epoch 3/20, ETA 2h 32m"
+phase_rate_per_s: 14.778961697018655
+phase_eta_s: 67.393097053693708
+env_steps: 13961
+last_eval_return: 174.03420658212451
+last_eval_env_steps: 10000

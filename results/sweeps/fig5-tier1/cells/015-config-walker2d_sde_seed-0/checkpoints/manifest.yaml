@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 5
-state: state-5.pt
-models: models-5.pt
+epochs_done: 6
+state: state-6.pt
+models: models-6.pt
 model_pool: false
 phase: running
