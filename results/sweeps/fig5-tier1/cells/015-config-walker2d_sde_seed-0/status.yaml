@@ -6,21 +6,21 @@ state: running
 pid: 12589
 host: vm
 started_utc: 2026-12-18T01:40:46Z
-updated_utc: 2026-12-18T02:18:50Z
-updated_unix: 1797560330
+updated_utc: 2026-12-18T02:49:12Z
+updated_unix: 1797562152
 run_unit: epoch
 run_total: 20
-run_done: 6.2464000000000004
-run_rate_per_s: 0.0027354795292775019
-run_eta_s: 5027.8570366902422
+run_done: 14.8352
+run_rate_per_s: 0.0036135220773435965
+run_eta_s: 1429.2980337335566
 run_eta_estimate: false
-phase: epoch 7/20 env steps
-phase_done: 1232
+phase: epoch 15/20 env steps
+phase_done: 4176
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 7/20 env steps: 1232/5000 steps (25%), 13.7 steps/s, elapsed 1m 30s, ETA 4m 35s; run: epoch 7/20, ETA 1h 23m"
-phase_rate_per_s: 13.705141438467521
-phase_eta_s: 274.93331731871052
-env_steps: 31104
-last_eval_return: 326.54524317979536
-last_eval_env_steps: 30000
+phase_line: "epoch 15/20 env steps: 4176/5000 steps (84%), 26.0 steps/s, elapsed 2m 40s, ETA 32s; run: epoch 15/20, ETA 23m 49s"
+phase_rate_per_s: 26.049505818152937
+phase_eta_s: 31.632078003790188
+env_steps: 74162
+last_eval_return: 576.7097621343994
+last_eval_env_steps: 70000

@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 6
-state: state-6.pt
-models: models-6.pt
+epochs_done: 14
+state: state-14.pt
+models: models-14.pt
 model_pool: false
 phase: running

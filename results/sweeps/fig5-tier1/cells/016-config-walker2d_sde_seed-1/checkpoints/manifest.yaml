@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 2
-state: state-2.pt
-models: models-2.pt
+epochs_done: 11
+state: state-11.pt
+models: models-11.pt
 model_pool: false
 phase: running
