@@ -6,21 +6,21 @@ state: running
 pid: 12589
 host: vm
 started_utc: 2026-12-18T01:40:46Z
-updated_utc: 2026-12-18T02:49:12Z
-updated_unix: 1797562152
+updated_utc: 2026-12-18T02:57:17Z
+updated_unix: 1797562637
 run_unit: epoch
 run_total: 20
-run_done: 14.8352
-run_rate_per_s: 0.0036135220773435965
-run_eta_s: 1429.2980337335566
+run_done: 17.382000000000001
+run_rate_per_s: 0.0037862364272414181
+run_eta_s: 691.45180189062444
 run_eta_estimate: false
-phase: epoch 15/20 env steps
-phase_done: 4176
+phase: epoch 18/20 env steps
+phase_done: 1910
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 15/20 env steps: 4176/5000 steps (84%), 26.0 steps/s, elapsed 2m 40s, ETA 32s; run: epoch 15/20, ETA 23m 49s"
-phase_rate_per_s: 26.049505818152937
-phase_eta_s: 31.632078003790188
-env_steps: 74162
-last_eval_return: 576.7097621343994
-last_eval_env_steps: 70000
+phase_line: "epoch 18/20 env steps: 1910/5000 steps (38%), 27.2 steps/s, elapsed 1m 10s, ETA 1m 54s; run: epoch 18/20, ETA 11m 31s"
+phase_rate_per_s: 27.219739403709571
+phase_eta_s: 113.52055778972253
+env_steps: 86759
+last_eval_return: 724.20856741687089
+last_eval_env_steps: 85000

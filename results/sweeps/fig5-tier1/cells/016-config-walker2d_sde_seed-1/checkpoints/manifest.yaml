@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 11
-state: state-11.pt
-models: models-11.pt
+epochs_done: 13
+state: state-13.pt
+models: models-13.pt
 model_pool: false
 phase: running
