@@ -117,10 +117,10 @@ struct RemainingWork {
   double seconds = 0.0;                   // the cell time of the unfinished cells estimated
   int cells = 0;                          // how many unfinished cells that is
   double longest_s = 0.0;                 // the longest of them
+  std::map<std::string, int> unmeasured;  // group -> unfinished cells of it without an estimate
   // The wall time with `at_once` cells running side by side: the cell time shared out, but no
   // less than the longest cell.
   double wall_s(int at_once) const;
-  std::map<std::string, int> unmeasured;  // group -> unfinished cells of it without an estimate
 };
 RemainingWork estimate_remaining(const std::vector<CellCost>& cells);
 
