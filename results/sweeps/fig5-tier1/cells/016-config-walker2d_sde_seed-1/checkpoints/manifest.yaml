@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 13
-state: state-13.pt
-models: models-13.pt
+epochs_done: 14
+state: state-14.pt
+models: models-14.pt
 model_pool: false
 phase: running
