@@ -8,7 +8,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <fstream>
+#include <string>
 
+#include "ndrl/core/log.hpp"
 #include "ndrl/core/run_dir.hpp"
 #include "ndrl/core/run_status.hpp"
 
@@ -103,6 +106,34 @@ class RunEtaTest : public FakeClock {
   YAML::Node status() const { return YAML::LoadFile((dir / "status.yaml").string()); }
   fs::path dir;
 };
+
+// The sweep launcher's bar asks for a plain line every 10 min (its cells take hours); other
+// phases keep plain_every(). In quiet mode the plain lines go to log.txt alone.
+TEST_F(RunEtaTest, APhaseKeepsItsOwnPlainInterval) {
+  if (plain_every_from_env()) GTEST_SKIP() << "NDRL_PROGRESS_EVERY is set: it overrides every phase's interval";
+  log_to_file(dir / "log.txt");
+  auto lines = [&] {
+    std::ifstream in(dir / "log.txt");
+    int n = 0;
+    for (std::string line; std::getline(in, line);) n += contains(line, "sweep s: ") ? 1 : 0;
+    return n;
+  };
+  t = 1e9;  // long after any earlier test's plain line
+  Phase phase("sweep s", 10, "cells");
+  EXPECT_DOUBLE_EQ(phase.plain_interval(), plain_every());
+  phase.set_plain_every(600);
+  phase.update(1);  // the first line since the last one, long ago
+  const int first = lines();
+  ASSERT_EQ(first, 1);
+  for (int i = 0; i < 19; ++i) {
+    t += 30;  // 570 s in all: more than plain_every(), less than the phase's own interval
+    phase.update(1);
+  }
+  EXPECT_EQ(lines(), first) << "no plain line before 600 s";
+  t += 30;
+  phase.update(2);
+  EXPECT_EQ(lines(), first + 1) << "one line at 600 s";
+}
 
 TEST_F(RunEtaTest, EstimateUntilOneUnitHasFinished) {
   begin_run(dir, "experiment: mujoco-planning\nseed: 7\n");

@@ -13,6 +13,7 @@
 #include "ndrl/sweep/aggregate.hpp"
 #include "ndrl/sweep/local.hpp"
 #include "ndrl/sweep/slurm.hpp"
+#include "ndrl/sweep/status.hpp"
 
 namespace ndrl::sweep {
 namespace {
@@ -304,6 +305,36 @@ TEST_F(SweepTest, CellStatusRoundTrips) {
   EXPECT_EQ(read_cell_status(dir_ / "no-such-cell").state, CellState::pending);
   write_file_atomic(cell_status_path(dir_ / "cell"), "state: exploded\n");
   EXPECT_THROW(read_cell_status(dir_ / "cell"), BadInput);
+}
+
+// A resumed cell's status keeps its last attempt only; `sweep status` gives its whole run time,
+// the epochs its run timed (metrics.csv), and says so. A cell of one attempt keeps its wall time.
+TEST_F(SweepTest, StatusGivesAResumedCellItsWholeRunTime) {
+  const Sweep sweep = open_sweep(parse("base: a.yaml\ngrid: {seed: [0, 1]}\n"), (dir_ / "sweep").string(), true,
+                                 check_config);
+  CellStatus s;
+  s.state = CellState::done;
+  s.host = "node-3";
+  s.attempt = 3;
+  s.started_unix = 1797000000;
+  s.finished_unix = 1797000600;  // its last attempt: 10 min; its epochs: 30 + 60 min
+  write_cell_status(sweep.cell_dir(sweep.cells[0]), s);
+  write_file_atomic(sweep.cell_dir(sweep.cells[0]) / "metrics.csv",
+                    "step,phase,metric,value\n5000,time,epoch_seconds,1800\n5000,time,model_seconds,9\n"
+                    "10000,time,epoch_seconds,3600\n10000,fit,loss,0.5\n");
+  s.attempt = 1;
+  write_cell_status(sweep.cell_dir(sweep.cells[1]), s);
+  testing::internal::CaptureStdout();
+  print_sweep_status(sweep);
+  const std::string out = testing::internal::GetCapturedStdout();
+  auto row = [&](const std::string& name) {
+    const auto at = out.find(name);
+    return at == std::string::npos ? std::string() : out.substr(at, out.find('\n', at) - at);
+  };
+  EXPECT_NE(row(sweep.cells[0].name).find(" 90.0 min  elapsed: its epochs' time over 3 attempts"), std::string::npos)
+      << out;
+  EXPECT_NE(row(sweep.cells[1].name).find(" 10.0 min"), std::string::npos) << out;
+  EXPECT_EQ(row(sweep.cells[1].name).find("attempts"), std::string::npos) << out;
 }
 
 TEST_F(SweepTest, SlurmScriptHasTheArrayAndResources) {

@@ -220,6 +220,7 @@ double now_s() {
 
 namespace {
 double g_plain_every = kPlainEvery;
+bool g_plain_every_from_env = false;
 }
 
 void configure_from_env() {
@@ -231,9 +232,11 @@ void configure_from_env() {
     throw BadInput(std::string("environment variable NDRL_PROGRESS_EVERY = ") + value +
                    ": must be a number of seconds > 0 (between plain progress lines; default 30)");
   g_plain_every = s;
+  g_plain_every_from_env = true;
 }
 
 double plain_every() { return g_plain_every; }
+bool plain_every_from_env() { return g_plain_every_from_env; }
 
 void set_quiet(bool quiet) { state().quiet = quiet; }
 void force_mode(std::optional<Mode> mode) { state().forced = mode; }
@@ -332,7 +335,8 @@ Phase::Phase(std::string label, double total, std::string unit, Share share, dou
       share_(share),
       start_done_(start),
       start_s_(now_s()),
-      done_(start) {
+      done_(start),
+      plain_every_(plain_every()) {
   auto& s = state();
   std::lock_guard lock(s.mutex);
   if (!s.last_plain_s) s.last_plain_s = start_s_;
@@ -354,6 +358,10 @@ Phase::~Phase() {
                            format_duration(elapsed), format_rate(e.rate), unit_));
   }
   maybe_write_status(s, now, 1.0);
+}
+
+void Phase::set_plain_every(double seconds) {
+  if (!plain_every_from_env()) plain_every_ = seconds;
 }
 
 double Phase::fraction() const { return total_ > 0 ? std::clamp(done_ / total_, 0.0, 1.0) : 0.0; }
@@ -387,7 +395,7 @@ void Phase::update(double done) {
     s.last_draw_s = now;
     draw_live(s, line(/*brief=*/true));
   }
-  if (innermost && s.last_plain_s && now - *s.last_plain_s >= plain_every()) {
+  if (innermost && s.last_plain_s && now - *s.last_plain_s >= plain_every_) {
     s.last_plain_s = now;
     plain_line(line());
   }

@@ -50,6 +50,8 @@ void set_quiet(bool quiet);
 // not a number > 0. main() calls it first.
 void configure_from_env();
 double plain_every();
+// Whether NDRL_PROGRESS_EVERY chose plain_every() (a phase then keeps it: set_plain_every is ignored).
+bool plain_every_from_env();
 // Tests: force a mode (none: back to the rule above).
 void force_mode(std::optional<Mode> mode);
 Mode mode();
@@ -103,6 +105,10 @@ class Phase {
   void advance(double by = 1.0) { update(done_ + by); }
   // A total learnt on the way (a sweep learns how far its resumed cells had got).
   void retotal(double total) { total_ = total; }
+  // Plain lines of this phase (while it is the innermost) at most every `seconds` instead of
+  // plain_every(), unless NDRL_PROGRESS_EVERY set the interval. A sweep's cells take hours.
+  void set_plain_every(double seconds);
+  double plain_interval() const { return plain_every_; }
   // The text of the line: "label: done/total unit (pct%), rate unit/s, elapsed, ETA; run ETA";
   // `brief` (the live line) says "(estimate)" where the plain line explains it.
   std::string line(bool brief = false) const;
@@ -120,6 +126,7 @@ class Phase {
   Share share_;
   double start_done_, start_s_;
   double done_;
+  double plain_every_;
 };
 
 // The console sink calls these around every log line, so a live line is cleared first and

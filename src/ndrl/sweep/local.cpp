@@ -199,6 +199,9 @@ int run_sweep_local(const Sweep& sweep, const LocalOptions& options) {
   // The cells this launcher runs to their end, done or failed, with the running ones' fractions
   // from their status.yaml (so the rate and ETA move before a cell ends).
   progress::Phase bar("sweep " + sweep.spec.name, static_cast<double>(todo.size()), "cells");
+  // Cells take minutes to hours and each start and end has its own line above: a plain line
+  // every 10 min is enough (NDRL_PROGRESS_EVERY still sets another).
+  bar.set_plain_every(600.0);
   SweepWork work(static_cast<int>(todo.size()));
   double last_look = -1e300;
   auto update_bar = [&] {

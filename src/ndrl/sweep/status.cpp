@@ -161,6 +161,11 @@ int print_sweep_status(const Sweep& sweep) {
     }
     std::string note;
     std::string elapsed = s.finished_unix > 0 ? format_duration(elapsed_s(s)) : "-";
+    // A resumed cell's status keeps its last attempt only: show its whole run time instead.
+    if (s.state == CellState::done && s.attempt > 1 && cost.cost_s) {
+      elapsed = format_duration(*cost.cost_s);
+      note = "elapsed: its epochs' time over " + std::to_string(s.attempt) + " attempts";
+    }
     const bool gone =
         s.state == CellState::running && s.slurm_job.empty() && !running_here(s) && s.host == hostname();
     if (const auto it = slurm_state.find(cell.index); it != slurm_state.end()) note = "slurm " + it->second;
