@@ -122,7 +122,8 @@ TEST_F(RunEtaTest, APhaseKeepsItsOwnPlainInterval) {
   Phase phase("sweep s", 10, "cells");
   EXPECT_DOUBLE_EQ(phase.plain_interval(), plain_every());
   phase.set_plain_every(600);
-  phase.update(1);  // the first line since the last one, long ago
+  t += 600;
+  phase.update(1);  // 600 s after this phase began, and long after any earlier line: a line
   const int first = lines();
   ASSERT_EQ(first, 1);
   for (int i = 0; i < 19; ++i) {
