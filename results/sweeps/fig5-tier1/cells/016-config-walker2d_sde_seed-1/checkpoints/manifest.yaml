@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 14
-state: state-14.pt
-models: models-14.pt
+epochs_done: 16
+state: state-16.pt
+models: models-16.pt
 model_pool: false
 phase: running
