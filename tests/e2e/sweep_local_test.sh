@@ -245,5 +245,26 @@ else
   fail "plot:"; cat "$tmp/plot.log"
 fi
 
+# scripts/publish-sweep: the published copy holds every file of the sweep but the checkpoints,
+# unfinished fits, locks and stdout.log, byte for byte; a second copy changes nothing; a copy
+# that holds another sweep is refused.
+pub="$tmp/published"
+if "$root/scripts/publish-sweep" "$out" "$pub" >"$tmp/publish.log" 2>&1; then
+  (cd "$out" && find . -type f ! -name '*.pt' ! -name '*.partial' ! -name run.lock ! -name active.lock \
+    ! -name stdout.log ! -name '*.tmp-*' | sort) >"$tmp/want.list"
+  (cd "$pub" && find . -type f | sort) >"$tmp/got.list"
+  [ "$(find "$out" -name '*.pt' | wc -l)" -ge 1 ] && [ "$(find "$out" -name stdout.log | wc -l)" -ge 1 ] ||
+    fail "publish-sweep: the sweep has no checkpoint or stdout.log to leave out"
+  cmp -s "$tmp/want.list" "$tmp/got.list" || { fail "publish-sweep copied another set of files"; diff "$tmp/want.list" "$tmp/got.list"; }
+  while IFS= read -r f; do cmp -s "$out/$f" "$pub/$f" || fail "publish-sweep: $f differs"; done <"$tmp/want.list"
+  "$root/scripts/publish-sweep" "$out" "$pub" 2>&1 | grep -q "^publish-sweep: 0 file(s) " || fail "a second publish copied files"
+  mkdir -p "$tmp/other" && echo "name: other" >"$tmp/other/sweep.yaml"
+  "$root/scripts/publish-sweep" "$out" "$tmp/other" >"$tmp/publish-other.log" 2>&1
+  [ $? -eq 2 ] && grep -q "holds another sweep" "$tmp/publish-other.log" && [ "$(ls "$tmp/other")" = sweep.yaml ] ||
+    fail "publish-sweep into another sweep's copy: $(cat "$tmp/publish-other.log")"
+else
+  fail "publish-sweep: $(cat "$tmp/publish.log")"
+fi
+
 [ "$failures" -eq 0 ] && echo "sweep local tests: all passed" || echo "sweep local tests: $failures failed"
 exit $((failures > 0))
