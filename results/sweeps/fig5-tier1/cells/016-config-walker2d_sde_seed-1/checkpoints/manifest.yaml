@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 16
-state: state-16.pt
-models: models-16.pt
+epochs_done: 17
+state: state-17.pt
+models: models-17.pt
 model_pool: false
 phase: running
