@@ -119,7 +119,7 @@ TEST(FitResume, ASaveOfAnotherPhaseIsIgnored) {
   {
     OdeFit other;
     FitResume resume(file, other.owner, 0.0);
-    FitResume::LoopState s{"lode", 3, false, {1.0}, {}};
+    FitResume::LoopState s{"lode", 3, false, {{"epochs", {1.0}}}, {}};
     resume.save(s, other.gen, &other.metrics, true);
   }
   OdeFit whole, fit;
@@ -128,6 +128,72 @@ TEST(FitResume, ASaveOfAnotherPhaseIsIgnored) {
   const auto report = fit.run(train, val, &resume);
   EXPECT_EQ(report.updates, expected.updates);
   expect_same_parameters(*fit.ode, *whole.ode);
+  std::filesystem::remove(file);
+}
+
+// The loop's numbers come back by name, lists of any length (none included) exactly; an entry
+// the save lacks, or a list read as one value, is BadInput naming the file and the entry.
+TEST(FitResume, NamedValuesComeBackExactly) {
+  const auto file = temp_file("named.partial");
+  OdeFit fit;
+  FitResume resume(file, fit.owner, 0.0);
+  FitResume::LoopState s{"ode", 7, true, {}, {at::arange(3.0)}};
+  s.set("epochs", 6);
+  s.set("last_val", 0.1 + 0.2);  // not a short decimal: exact doubles
+  s.set("holdout_mse", std::vector<double>{1.0 / 3.0, 2.5, -1e-300});
+  s.set("elites", std::vector<double>{});
+  resume.save(s, fit.gen, &fit.metrics, true);
+
+  OdeFit other;
+  FitResume reader(file, other.owner, 1e9);
+  const auto r = reader.restore("ode", other.gen, &other.metrics);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->next_epoch, 7);
+  EXPECT_TRUE(r->complete);
+  EXPECT_EQ(r->scalar("epochs"), 6.0);
+  EXPECT_EQ(r->scalar("last_val"), 0.1 + 0.2);
+  EXPECT_EQ(r->list("holdout_mse"), (std::vector<double>{1.0 / 3.0, 2.5, -1e-300}));
+  EXPECT_TRUE(r->list("elites").empty());
+  ASSERT_EQ(r->tensors.size(), 1u);
+  EXPECT_TRUE(torch::equal(r->tensors[0], at::arange(3.0)));
+  try {
+    r->scalar("stall");
+    ADD_FAILURE() << "a missing entry was read";
+  } catch (const BadInput& e) {
+    EXPECT_NE(std::string(e.what()).find("no entry 'stall'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(r->scalar("holdout_mse"), BadInput);
+  std::filesystem::remove(file);
+}
+
+// A save of a build before the named values (its numbers one positional "resume.scalars"
+// tensor) is not read: the fit starts again and ends as the uninterrupted fit does.
+TEST(FitResume, ASaveOfTheOlderPositionalLayoutIsIgnored) {
+  auto data_gen = nn::make_generator(37);
+  const auto train = random_windows(32, 4, data_gen), val = random_windows(8, 4, data_gen);
+  const auto file = temp_file("old-layout.partial");
+  {
+    OdeFit old;
+    at::Tensor phase = nn::bytes_tensor("ode"), header = torch::tensor({3.0, 0.0, 0.0}, torch::kDouble),
+               scalars = torch::tensor({3.0, 12.0, 0.5, 0.6, 0.6, 0.0, 1.0, 0.0}, torch::kDouble),
+               gen_state = old.gen.get_state();
+    nn::Checkpoint c = old.owner;
+    c.add("resume.phase", phase);
+    c.add("resume.header", header);
+    c.add("resume.scalars", scalars);
+    c.add("resume.generator", gen_state);
+    c.save(file);
+  }
+  OdeFit whole, fit;
+  const auto expected = whole.run(train, val, nullptr);
+  FitResume resume(file, fit.owner, 1e9);
+  EXPECT_FALSE(resume.restore("ode", fit.gen, &fit.metrics).has_value());
+  const auto report = fit.run(train, val, &resume);
+  EXPECT_EQ(report.updates, expected.updates);
+  EXPECT_EQ(report.last_val, expected.last_val);
+  expect_same_parameters(*fit.ode, *whole.ode);
+  expect_same_metrics(fit.metrics, whole.metrics);
   std::filesystem::remove(file);
 }
 

@@ -108,37 +108,38 @@ EnsembleFitReport EnsembleTrainer::fit_split(const dynamics::EnsembleData& train
   // The loop's state for a resume: the report's counters and per-member vectors, the stopper.
   auto state = [&](int next_epoch, bool complete) {
     FitResume::LoopState s{phase, next_epoch, complete, {}, best_weights};
-    s.scalars = {static_cast<double>(report.epochs), static_cast<double>(report.updates), report.last_train_loss,
-                 static_cast<double>(stopper.stall()), report.stop_reason == "stall" ? 1.0 : 0.0,
-                 static_cast<double>(report.holdout_mse.size()), static_cast<double>(report.elites.size())};
-    for (double v : report.holdout_mse) s.scalars.push_back(v);
-    for (auto e : report.elites) s.scalars.push_back(static_cast<double>(e));
-    for (double v : stopper.best()) s.scalars.push_back(v);
-    for (bool b : stopper.improved()) s.scalars.push_back(b ? 1.0 : 0.0);
+    s.set("epochs", report.epochs);
+    s.set("updates", report.updates);
+    s.set("last_train_loss", report.last_train_loss);
+    s.set("stall", stopper.stall());
+    s.set("stalled", report.stop_reason == "stall" ? 1.0 : 0.0);
+    s.set("holdout_mse", report.holdout_mse);
+    s.set("elites", std::vector<double>(report.elites.begin(), report.elites.end()));
+    s.set("stopper_best", stopper.best());
+    std::vector<double> improved;
+    for (bool b : stopper.improved()) improved.push_back(b ? 1.0 : 0.0);
+    s.set("stopper_improved", std::move(improved));
     return s;
   };
   int first_epoch = 0;
   bool finished = false;
   if (resume) {
     if (const auto s = resume->restore(phase, gen, metrics)) {
-      const auto& v = s->scalars;
-      const auto n_mse = v.size() >= 7 ? static_cast<std::size_t>(v[5]) : 0, n_elites = v.size() >= 7 ? static_cast<std::size_t>(v[6]) : 0;
       const auto E = static_cast<std::size_t>(members);
-      if (v.size() != 7 + n_mse + n_elites + 2 * E)
-        throw BadInput("resume file '" + resume->file().string() + "': not a fit of this ensemble");
-      report.epochs = static_cast<int>(v[0]);
-      report.updates = static_cast<int>(v[1]);
-      report.last_train_loss = v[2];
-      report.stop_reason = v[4] != 0.0 ? "stall" : "max_epochs";
-      auto at = v.begin() + 7;
-      report.holdout_mse.assign(at, at + static_cast<std::ptrdiff_t>(n_mse));
-      at += static_cast<std::ptrdiff_t>(n_mse);
-      for (std::size_t i = 0; i < n_elites; ++i) report.elites.push_back(static_cast<std::int64_t>(*at++));
-      std::vector<double> best(at, at + static_cast<std::ptrdiff_t>(E));
-      at += static_cast<std::ptrdiff_t>(E);
+      const auto& best = s->list("stopper_best");
+      const auto& improved_values = s->list("stopper_improved");
+      if (best.size() != E || improved_values.size() != E)
+        throw BadInput("resume file '" + s->source + "': its stopper has " + std::to_string(best.size()) +
+                       " members, this ensemble " + std::to_string(E) + " (not a fit of this ensemble)");
+      report.epochs = static_cast<int>(s->scalar("epochs"));
+      report.updates = static_cast<int>(s->scalar("updates"));
+      report.last_train_loss = s->scalar("last_train_loss");
+      report.stop_reason = s->scalar("stalled") != 0.0 ? "stall" : "max_epochs";
+      report.holdout_mse = s->list("holdout_mse");
+      for (double e : s->list("elites")) report.elites.push_back(static_cast<std::int64_t>(e));
       std::vector<bool> improved;
-      for (std::size_t i = 0; i < E; ++i) improved.push_back(*at++ != 0.0);
-      stopper.restore(std::move(best), static_cast<int>(v[3]), std::move(improved));
+      for (double b : improved_values) improved.push_back(b != 0.0);
+      stopper.restore(best, static_cast<int>(s->scalar("stall")), std::move(improved));
       if (!s->tensors.empty()) best_weights = s->tensors;
       first_epoch = s->next_epoch;
       finished = s->complete;

@@ -46,21 +46,30 @@ FitReport fit_windows(torch::nn::Module& model, torch::optim::Optimizer& optimiz
   auto state = [&](int next_epoch, bool complete) {
     FitResume::LoopState s{phase, next_epoch, complete, {}, best_weights};
     const auto reason = std::find(reasons.begin(), reasons.end(), report.stop_reason) - reasons.begin();
-    s.scalars = {static_cast<double>(report.epochs), static_cast<double>(report.updates), report.last_train,
-                 report.last_val, stopper.best(), static_cast<double>(stopper.counter()),
-                 stopper.improved() ? 1.0 : 0.0, static_cast<double>(reason)};
+    s.set("epochs", report.epochs);
+    s.set("updates", report.updates);
+    s.set("last_train", report.last_train);
+    s.set("last_val", report.last_val);
+    s.set("stopper_best", stopper.best());
+    s.set("stopper_counter", stopper.counter());
+    s.set("stopper_improved", stopper.improved() ? 1.0 : 0.0);
+    s.set("stop_reason", static_cast<double>(reason));
     return s;
   };
   int first_epoch = 0;
   if (resume) {
     if (const auto s = resume->restore(phase, gen, metrics)) {
-      if (s->scalars.size() != 8) throw BadInput("resume file '" + resume->file().string() + "': not a window fit");
-      report.epochs = static_cast<int>(s->scalars[0]);
-      report.updates = static_cast<int>(s->scalars[1]);
-      report.last_train = s->scalars[2];
-      report.last_val = s->scalars[3];
-      stopper.restore(s->scalars[4], static_cast<int>(s->scalars[5]), s->scalars[6] != 0.0);
-      report.stop_reason = reasons.at(static_cast<std::size_t>(s->scalars[7]));
+      report.epochs = static_cast<int>(s->scalar("epochs"));
+      report.updates = static_cast<int>(s->scalar("updates"));
+      report.last_train = s->scalar("last_train");
+      report.last_val = s->scalar("last_val");
+      stopper.restore(s->scalar("stopper_best"), static_cast<int>(s->scalar("stopper_counter")),
+                      s->scalar("stopper_improved") != 0.0);
+      const double reason = s->scalar("stop_reason");
+      if (!(reason >= 0 && reason < static_cast<double>(reasons.size())))
+        throw BadInput("resume file '" + s->source + "': entry 'stop_reason' = " + std::to_string(reason) +
+                       ": must be 0 to " + std::to_string(reasons.size() - 1));
+      report.stop_reason = reasons[static_cast<std::size_t>(reason)];
       best_weights = s->tensors;
       if (s->complete) {
         report.best_val = stopper.best();

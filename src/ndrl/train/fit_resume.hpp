@@ -10,6 +10,7 @@
 #include <ATen/core/Tensor.h>
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,13 +23,22 @@ namespace ndrl::train {
 class FitResume {
  public:
   // The state of a fit's loop after an epoch: which phase, the next epoch, whether the phase
-  // finished, exact scalars (counters, losses, stopper state) and tensors (e.g. best weights).
+  // finished, its exact numbers by name (counters, losses, the stopper's state; a list, such as
+  // one value a member, under one name) and tensors (e.g. best weights).
   struct LoopState {
     std::string phase;
     int next_epoch = 0;
     bool complete = false;
-    std::vector<double> scalars;
+    std::map<std::string, std::vector<double>> values;
     std::vector<at::Tensor> tensors;
+    std::string source;  // the file it was read from (for errors); empty for a state to save
+
+    void set(const std::string& name, double value) { values[name] = {value}; }
+    void set(const std::string& name, std::vector<double> list) { values[name] = std::move(list); }
+    // The value (a list of one) or list saved under `name`; BadInput naming the file and the
+    // entry when the save has none (it is another fit's).
+    double scalar(const std::string& name) const;
+    const std::vector<double>& list(const std::string& name) const;
   };
 
   // `owner`: what the fit changes (its modules and optimizers); copied, so the objects it
@@ -36,7 +46,10 @@ class FitResume {
   FitResume(std::filesystem::path file, const nn::Checkpoint& owner, double every_s = 300.0);
 
   // When the file holds a save of `phase`: loads the owner's objects, the generator and the
-  // metrics (the saved log replaces *metrics), and returns the loop state. Otherwise nullopt.
+  // metrics (the saved log replaces *metrics), and returns the loop state. Otherwise nullopt;
+  // also (with a warning) for a save of a build before the named values, whose positional
+  // numbers are not read: the fit then starts again from its beginning, which gives the same
+  // numbers, as every fit is deterministic from the state before it.
   std::optional<LoopState> restore(const std::string& phase, at::Generator& gen, MetricsLog* metrics);
 
   // Writes the state when the interval has passed since the last write (or since this object
