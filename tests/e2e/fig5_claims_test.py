@@ -59,11 +59,16 @@ EXPECTED = {
     "hopper: N-SDE converges to a higher return than N-ODE": ("undecided at 20k", ["N-SDE 600 +- 0 vs N-ODE 255 +- 5"]),
     "hopper: L-SDE learns faster than L-ODE": ("not measured", ["no L-ODE run on hopper"]),
     "hopper: L-SDE gives the best asymptotic return": ("undecided at 20k", ["N-SDE 600 +- 0, SAC 400 +- 16"]),
-    # SAC's trailing means 100, 150, 200, 300 reach its final 300 at 20k; N-SDE's 300 at 5k
-    "hopper: N-SDE needs fewer env steps than SAC": ("holds", ["SAC's final return 300", "SAC 20,000, N-SDE 5,000"]),
-    # L-SDE: seed 0 only (50..80) never reaches 300; seed 1 is running and left out
+    # SAC's trailing means 100, 150, 200, 300 reach its final 300 at 20k; N-SDE's 300 at 5k. Per
+    # seed SAC's reach it at 20k, 20k and never (counted as 25k): mean 21,667, se 1,667; N-SDE's
+    # both at 5k: -16,667, beyond 2 se
+    "hopper: N-SDE needs fewer env steps than SAC": (
+        "holds", ["SAC's final return 300", "SAC 20,000, N-SDE 5,000", "per seed: SAC 20,000/20,000/never, N-SDE",
+                  "never counted as 25,000: N-SDE minus SAC -16,667 env steps (+- 1,667, standard error"]),
+    # L-SDE: seed 0 only (50..80) never reaches 300 (25k, +3,333); seed 1 is running and left out
     "hopper: L-SDE needs fewer env steps than SAC": (
-        "does not hold", ["L-SDE 1 of 2 seeds (seed 1 running, 2 of 4 evaluations)", "L-SDE never", "at 20,000 env steps"]),
+        "does not hold", ["L-SDE 1 of 2 seeds (seed 1 running, 2 of 4 evaluations)", "L-SDE never", "at 20,000 env steps",
+                          "L-SDE minus SAC +3,333 env steps (one seed on a side: no noise estimate)"]),
     # MBPO's mean over the curve 210 is below N-SDE's 450 but above L-SDE's 65
     "hopper: MBPO converges more slowly than the SDE planners": ("does not hold", ["MBPO 210 vs L-SDE 65"]),
     "hopper: N-SDE's predicted observations match": ("holds", ["0.100 +- 0.000 vs 0.300 +- 0.000"]),
@@ -71,8 +76,9 @@ EXPECTED = {
     "hopper: wall time": ("holds", ["SAC 10.0 s = 1.0x SAC", "N-ODE 20.0 s = 2.0x", "L-SDE 30.0 s = 3.0x",
                                     "N-SDE 40.0 s = 4.0x", "MBPO 180.0 s = 18.0x SAC [170.0 s]"]),
     "walker2d: N-SDE needs fewer env steps than SAC": ("not measured", ["no N-SDE run on walker2d"]),
-    # L-SDE's trailing mean reaches 300 at 20k, as SAC's does: not fewer
-    "walker2d: L-SDE needs fewer env steps than SAC": ("does not hold", ["SAC 20,000, L-SDE 20,000"]),
+    # L-SDE's trailing mean reaches 300 at 20k, as SAC's does, every seed alike: a tie, not fewer
+    "walker2d: L-SDE needs fewer env steps than SAC": (
+        "does not hold", ["SAC 20,000, L-SDE 20,000", "L-SDE minus SAC +0 env steps (+- 0,"]),
     # finals MBPO 500 +- 10, L-SDE 520 +- 20: gap 20 <= 30
     "walker2d: MBPO (horizon 1) is roughly on par with L-SDE": ("holds", ["gap 20, sum of the stds 30"]),
     "walker2d: wall time": ("does not hold", ["SAC (10.0 s) not below L-SDE (5.0 s)"]),

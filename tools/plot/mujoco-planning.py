@@ -737,8 +737,8 @@ def claims_of(groups, run_dirs):
             if missing:
                 claims.not_measured(claim, missing)
                 continue
-            reach, text = reach_sac(s, [m])
-            claims.check(claim, reach[m] is not None and reach[m] < reach["sac"], text)
+            reach, faster, text = reach_sac(s, [m])
+            claims.check(claim, faster[m], text, undecided="undecided (within noise)")
     swimmers = [n for n in names if task_variant(n)[0] == "swimmer"]
     for name in swimmers or ["swimmer"]:
         s = at(name)
@@ -748,10 +748,14 @@ def claims_of(groups, run_dirs):
         if not s.has("sac") or not planners:
             claims.not_measured(claim, s.lacking(["sac"] + (["sde", "lsde"] if not planners else [])))
             continue
-        reach, text = reach_sac(s, planners)
+        reach, faster, text = reach_sac(s, planners)
         absent = [NAMES[m] for m in MODEL_BASED if not s.has(m)]
-        claims.check(claim, not any(reach[m] is not None and reach[m] < reach["sac"] for m in planners),
-                     text + (f"; model-based methods without runs: {', '.join(absent)}" if absent else ""))
+        # no gain: no planner faster beyond noise, and none ahead of SAC on the mean curves either
+        earlier = any(reach[m] is not None and reach[m] < reach["sac"] for m in planners)
+        no_gain = False if any(faster[m] for m in planners) else (None if earlier else True)
+        claims.check(claim, no_gain,
+                     text + (f"; model-based methods without runs: {', '.join(absent)}" if absent else ""),
+                     undecided="undecided (within noise)")
 
     # §14 item 4: L-SDE the best-performing method in the hopper POMDPs
     for name in ("hopper no-pos", "hopper no-vel"):
@@ -921,23 +925,41 @@ def claims_of(groups, run_dirs):
 def reach_sac(s, methods):
     """Env steps at which SAC and each method first reach SAC's final return, on the mean curves
     over seeds smoothed by a trailing mean of SMOOTH evaluations (a single lucky evaluation does
-    not count); SAC's final return is its smoothed curve's last point."""
+    not count); SAC's final return is its smoothed curve's last point. The verdict per method
+    (`faster`: True, False, or None within noise) takes the same noise rule as the other
+    comparisons, on each seed's own smoothed curve: the steps at which it first reaches that
+    return, a seed that never does counted as one evaluation past the budget, against SAC's seeds
+    likewise. With no noise at all (every seed alike) a tie is not fewer steps."""
     all_methods = ["sac"] + methods
     steps = s.common(all_methods)
     smooth = {m: trailing_mean(s.groups[m].per_seed(steps).mean(0)) for m in all_methods}
     target = smooth["sac"][-1]
     reach = {m: first_reach(steps, smooth[m], target) for m in all_methods}
     raw = {m: first_reach(steps, s.groups[m].per_seed(steps).mean(0), target) for m in all_methods}
-    per_seed = {m: [first_reach(steps, trailing_mean(v), target) for v in s.groups[m].per_seed(steps)] for m in methods}
+    per_seed = {m: [first_reach(steps, trailing_mean(v), target) for v in s.groups[m].per_seed(steps)]
+                for m in all_methods}
+    past = steps[-1] + (steps[-1] - steps[-2] if len(steps) > 1 else steps[-1])  # "never", one evaluation on
+
+    def counted(xs):
+        return [past if x is None else x for x in xs]
+    faster, diffs = {}, []
+    for m in methods:
+        sign, d, se = compare(counted(per_seed[m]), counted(per_seed["sac"]))
+        faster[m] = True if sign < 0 else False if sign > 0 or (se == 0 and d >= 0) else None
+        spread = ("one seed on a side: no noise estimate" if se is None else
+                  f"+- {se:,.0f}, standard error over seeds; within noise if |difference| <= {NOISE:g} se")
+        diffs.append(f"{NAMES.get(m, m)} minus SAC {d:+,.0f} env steps ({spread})")
 
     def when(x):
         return "never" if x is None else f"{x:,}"
     text = (f"{s.budget(all_methods, steps)}: SAC's final return {target:.0f} (mean of its last {SMOOTH} evaluations); "
             f"first evaluation whose {SMOOTH}-evaluation trailing mean reaches it: " +
             ", ".join(f"{NAMES.get(m, m)} {when(reach[m])}" for m in all_methods) +
-            "; per seed: " + ", ".join(f"{NAMES.get(m, m)} " + "/".join(when(x) for x in per_seed[m]) for m in methods) +
-            "; unsmoothed mean curves: " + ", ".join(f"{NAMES.get(m, m)} {when(raw[m])}" for m in all_methods))
-    return reach, text
+            "; per seed: " + ", ".join(f"{NAMES.get(m, m)} " + "/".join(when(x) for x in per_seed[m])
+                                       for m in all_methods) +
+            "; unsmoothed mean curves: " + ", ".join(f"{NAMES.get(m, m)} {when(raw[m])}" for m in all_methods) +
+            f"; over seeds, never counted as {past:,}: " + "; ".join(diffs))
+    return reach, faster, text
 
 
 def aggregate_settings(sweeps):
