@@ -266,5 +266,17 @@ else
   fail "publish-sweep: $(cat "$tmp/publish.log")"
 fi
 
+# scripts/fig5-grid refuses what it cannot run, with exit status 2 and the value named.
+for args in "" "run" "run /no/such/ndrl" "run $ndrl 1m" "launch"; do
+  # shellcheck disable=SC2086
+  "$root/scripts/fig5-grid" $args >"$tmp/grid.log" 2>&1
+  rc=$?
+  [ "$rc" -eq 2 ] || fail "fig5-grid $args exited $rc, want 2: $(cat "$tmp/grid.log")"
+done
+"$root/scripts/fig5-grid" run /no/such/ndrl 2>&1 | grep -q "NDRL = /no/such/ndrl: not an executable" ||
+  fail "fig5-grid run with a missing binary does not name it"
+"$root/scripts/fig5-grid" run "$ndrl" 1m 2>&1 | grep -q "DELAY = 1m: must be a whole number" ||
+  fail "fig5-grid run with a bad delay does not name it"
+
 [ "$failures" -eq 0 ] && echo "sweep local tests: all passed" || echo "sweep local tests: $failures failed"
 exit $((failures > 0))
