@@ -246,12 +246,18 @@ else
 fi
 
 # scripts/publish-sweep: the published copy holds every file of the sweep but the checkpoints,
-# unfinished fits, locks and stdout.log, byte for byte; a second copy changes nothing; a copy
-# that holds another sweep is refused.
+# unfinished fits, locks, stdout.log and the plot's own files at the top (drawn on the published
+# copy, never replaced by the live directory's), byte for byte; a second copy changes nothing; a
+# copy that holds another sweep is refused.
 pub="$tmp/published"
+mkdir -p "$pub/figures" && echo "the published copy's own plot" >"$pub/figures/curve_w1.png"
 if "$root/scripts/publish-sweep" "$out" "$pub" >"$tmp/publish.log" 2>&1; then
   (cd "$out" && find . -type f ! -name '*.pt' ! -name '*.partial' ! -name run.lock ! -name active.lock \
-    ! -name stdout.log ! -name '*.tmp-*' | sort) >"$tmp/want.list"
+    ! -name stdout.log ! -name '*.tmp-*' ! -path './figures/*' ! -path ./summary.csv ! -path ./curves.csv |
+    sort) >"$tmp/want.list"
+  [ -s "$out/summary.csv" ] && [ -s "$out/figures/curve_w1.png" ] || fail "publish-sweep: the sweep has no plot to leave out"
+  grep -qx "the published copy's own plot" "$pub/figures/curve_w1.png" || fail "publish-sweep replaced the published plot"
+  rm -r "$pub/figures"
   (cd "$pub" && find . -type f | sort) >"$tmp/got.list"
   [ "$(find "$out" -name '*.pt' | wc -l)" -ge 1 ] && [ "$(find "$out" -name stdout.log | wc -l)" -ge 1 ] ||
     fail "publish-sweep: the sweep has no checkpoint or stdout.log to leave out"
