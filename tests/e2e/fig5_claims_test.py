@@ -25,6 +25,8 @@ CURVES = {
     ("hopper", "ode"): {0: [100, 150, 200, 250], 1: [110, 160, 210, 260]},
     ("hopper", "sde"): {0: [300, 400, 500, 600], 1: [300, 400, 500, 600]},
     ("hopper", "lsde"): {0: [50, 60, 70, 80], 1: [5000, 5000]},  # seed 1 running: 2 of 4 evaluations
+    # N-SDE planning in bf16 (planning.precision): a variant with its own row, in no claim
+    ("hopper", "sde@bf16"): {0: [900, 900, 900, 900]},
     ("hopper", "mbpo"): {0: [200, 200, 200, 200], 1: [220, 220, 220, 220]},
     ("hopper-no-pos", "sac"): {0: [100, 200, 300, 400], 1: [100, 200, 300, 400]},
     ("hopper-no-pos", "sde"): {0: [100, 150, 200, 250], 1: [100, 150, 200, 250]},
@@ -96,7 +98,7 @@ EXPECTED = {
     "hopper no-pos: L-SDE's predicted observations match": ("undecided (lower at some fractions only)", []),
     "hopper no-vel: L-SDE is the best-performing method": ("not measured", ["no L-SDE run on hopper no-vel"]),
     "hopper no-vel: MBPO fails completely": ("not measured", ["no MBPO run on hopper no-vel"]),
-    "every run evaluates once per epoch": ("holds", ["33 of 33 runs"]),  # the finished cells
+    "every run evaluates once per epoch": ("holds", ["34 of 34 runs"]),  # the finished cells
     # MBPO 3000 MiB against 1200, 1000 and 500: at least 2.5x each
     "hopper no-pos: MBPO uses several times the memory": (
         "holds", ["MBPO 3000 MiB; L-SDE 1200 MiB (MBPO 2.5x), N-SDE 1000 MiB (MBPO 3.0x), SAC 500 MiB (MBPO 6.0x)"]),
@@ -109,6 +111,8 @@ EXPECTED = {
 TABLE = {
     ("hopper", "SAC"): (3, 3, 400.0, 16.3, 400.0),  # finals 380, 400, 420; IQM weights 1/4, 1, 1/4
     ("hopper", "L-SDE"): (1, 2, 80.0, 0.0, 80.0),
+    ("hopper", "N-SDE"): (2, 2, 600.0, 0.0, 600.0),  # the bf16 run is not among them
+    ("hopper", "N-SDE (bf16)"): (1, 1, 900.0, 0.0, 900.0),
     ("hopper no-pos", "MBPO"): (2, 2, 45.0, 5.0, 45.0),
     ("walker2d", "L-SDE"): (2, 2, 520.0, 20.0, 520.0),
     ("swimmer", "N-ODE"): (0, 2, None, None, None),
@@ -138,10 +142,12 @@ def make_sweep(tmp):
     sweep = os.path.join(tmp, "sweep")
     cells = []
     for (folder, method), seeds in CURVES.items():
+        method, _, precision = method.partition("@")
         config = os.path.join("configs", folder, method + ".yaml")
         os.makedirs(os.path.dirname(os.path.join(sweep, config)), exist_ok=True)
         shutil.copy(os.path.join(ROOT, "configs", "mujoco", folder, method + ".yaml"), os.path.join(sweep, config))
         density = ", env.fluid_density: 1" if folder.startswith("hopper") else ""
+        density += f", planning.precision: {precision}" if precision else ""
         cells += [f"{{config: {config}{density}, seed: {seed}}}" for seed in seeds]
     write(os.path.join(sweep, "sweep.yaml"),
           "name: fig5-fixture\noverrides: {epochs: 4}\ncells: [" + ", ".join(cells) + "]\n")
@@ -153,7 +159,8 @@ def make_sweep(tmp):
     for (folder, method), seeds in CURVES.items():
         for seed, curve in seeds.items():
             row = next(rows)
-            if row["config"] != f"configs/{folder}/{method}.yaml" or not row["overrides"].endswith(f"seed={seed}"):
+            if row["config"] != f"configs/{folder}/{method.partition('@')[0]}.yaml" or \
+                    not row["overrides"].endswith(f"seed={seed}"):
                 fail(f"sweep.csv row {row} is not {folder}/{method} seed {seed}")
             if curve:
                 make_run(os.path.join(sweep, row["dir"]), folder, method, seed, curve)
@@ -165,9 +172,11 @@ def make_sweep(tmp):
 
 def make_run(path, folder, method, seed, curve):
     density = "env_options:\n  fluid_density: 1\n" if folder.startswith("hopper") else ""
+    base, _, precision = method.partition("@")
+    planning = f"planning:\n  population: 1700\n  precision: {precision}\n" if precision else ""
     write(os.path.join(path, "config.yaml"),
-          f"experiment: mujoco-planning\nmethod: {method}\nenv: {ENV[folder]}\n{density}seed: {seed}\n"
-          "epochs: 4\nepoch_length: 5000\n")
+          f"experiment: mujoco-planning\nmethod: {base}\nenv: {ENV[folder]}\n{density}seed: {seed}\n"
+          f"epochs: 4\nepoch_length: 5000\n{planning}")
     short = folder == "hopper-no-pos" and method == "mbpo"
     write(os.path.join(path, "eval.csv"), "env_steps,episode,return,length,seed\n" + "".join(
         f"{s},{e},{r + (-5 if e == 0 else 5)},{20 if short else 100},{seed}\n"
@@ -212,6 +221,9 @@ def check_claims(figures):
         for fragment in fragments:
             if fragment not in found[0]["measured"]:
                 fail(f"claim '{start}': '{fragment}' not in '{found[0]['measured']}'")
+    variant = [r["claim"] for r in rows if "(bf16)" in r["measured"] or "(bf16)" in r["claim"]]
+    if variant:
+        fail(f"the bf16 variant of N-SDE takes part in claims: {variant}")
     text = open(os.path.join(figures, "claims.txt")).read()
     if "[holds] hopper: N-SDE learns faster than N-ODE" not in text:
         fail("claims.txt does not give the verdicts")

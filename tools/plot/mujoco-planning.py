@@ -146,6 +146,16 @@ def setting_of(cfg):
     return setting_name(env, options)
 
 
+def method_of(cfg):
+    """The method a run counts as: the config's `method` ("sde"), or, for a planner that does not
+    plan in float32 (planning.precision bf16), a variant of it named for display ("N-SDE (bf16)"),
+    kept apart from the paper's method and out of its claims."""
+    method = cfg.get("method", "?")
+    planning = cfg.get("planning")
+    precision = str(planning.get("precision", "f32")) if isinstance(planning, dict) else "f32"
+    return method if precision == "f32" else f"{NAMES.get(method, method)} ({precision})"
+
+
 def task_variant(setting):
     """("hopper (fluid density 0)", "no-pos") for "hopper no-pos (fluid density 0)": the row and
     the column of the setting's panel, and whether it is one of the paper's named settings."""
@@ -178,7 +188,7 @@ class Run:
     def __init__(self, path):
         self.path = path
         cfg = read_yaml_map(os.path.join(path, "config.yaml"))
-        self.setting, self.method = setting_of(cfg), cfg.get("method", "?")
+        self.setting, self.method = setting_of(cfg), method_of(cfg)
         self.seed = cfg.get("seed", path)
         self.epochs = int(cfg["epochs"]) if str(cfg.get("epochs", "")).isdigit() else None
         self.epoch_length = int(cfg["epoch_length"]) if str(cfg.get("epoch_length", "")).isdigit() else None
@@ -267,6 +277,9 @@ def planned_cells(sweep):
                     env = {"name": value}
                 elif key.startswith("env."):
                     env[key[4:]] = value
+                elif key == "planning.precision":
+                    cfg["planning"] = dict(cfg["planning"]) if isinstance(cfg.get("planning"), dict) else {}
+                    cfg["planning"]["precision"] = value
             cfg["env"] = env
         epochs = cfg.get("epochs") if resolved else settings.get("epochs", epochs_fixed or cfg.get("epochs"))
         state, evals = cell_state(cell_dir, row["status"])
@@ -276,7 +289,7 @@ def planned_cells(sweep):
             why = state
         else:
             why = f"{state}, {evals} of {epochs or '?'} evaluations"
-        out.append((setting_of(cfg), cfg.get("method", "?"), str(cfg.get("seed", "?")), why, row["dir"]))
+        out.append((setting_of(cfg), method_of(cfg), str(cfg.get("seed", "?")), why, row["dir"]))
     return out
 
 
@@ -478,9 +491,10 @@ def draw_learning_curves(groups, out):
             values = g.per_seed(steps)
             mean, std = values.mean(0), values.std(0)
             seeds = f"{g.n}" + (f"/{g.planned}" if g.planned > g.n else "")
-            ax.plot(np.array(steps) / 1000, mean, color=COLORS.get(method), ls=STYLES.get(method, "-"), lw=1.6,
-                    label=f"{NAMES.get(method, method)} ({seeds} seed{'s' if g.planned != 1 else ''})")
-            ax.fill_between(np.array(steps) / 1000, mean - std, mean + std, color=COLORS.get(method), alpha=0.15, lw=0)
+            color, style = line_style(method)
+            line, = ax.plot(np.array(steps) / 1000, mean, color=color, ls=style, lw=1.6,
+                            label=f"{NAMES.get(method, method)} ({seeds} seed{'s' if g.planned != 1 else ''})")
+            ax.fill_between(np.array(steps) / 1000, mean - std, mean + std, color=line.get_color(), alpha=0.15, lw=0)
         ax.set_title(setting, fontsize=11)
         ax.set_xlabel("env steps (thousands)", fontsize=9)
         ax.set_ylabel("evaluation return", fontsize=9)
@@ -492,8 +506,25 @@ def draw_learning_curves(groups, out):
     save(fig, out, "learning_curve")
 
 
+def base_method(method):
+    """The paper's method a variant ("N-SDE (bf16)") is of, or None."""
+    return next((m for m in METHODS if method.startswith(NAMES[m] + " (")), None)
+
+
 def method_order(method):
-    return METHODS.index(method) if method in METHODS else len(METHODS)
+    """The paper's order; a variant right after its method, anything else last."""
+    if method in METHODS:
+        return METHODS.index(method)
+    base = base_method(method)
+    return METHODS.index(base) + 0.5 if base else len(METHODS)
+
+
+def line_style(method):
+    """(colour, line style): a variant takes its method's colour, dotted."""
+    if method in METHODS:
+        return COLORS.get(method), STYLES.get(method, "-")
+    base = base_method(method)
+    return (COLORS.get(base), ":") if base else (None, "-")
 
 
 def draw_predictions(groups, out):
@@ -615,7 +646,9 @@ class Setting:
         return m in self.groups and self.groups[m].n > 0
 
     def measured(self):
-        return [m for m in METHODS if self.has(m)] + [m for m in self.groups if m not in METHODS and self.has(m)]
+        """The paper's methods with finished runs here. A variant (e.g. "N-SDE (bf16)") or any other
+        method has its curve and table row, but no part in the paper's claims."""
+        return [m for m in METHODS if self.has(m)]
 
     def lacking(self, methods):
         """"not measured" text for the methods without runs, or None when all have runs."""
@@ -865,7 +898,8 @@ def claims_of(groups, run_dirs):
     # §14 item 7: wall time
     for name in sorted(set(names) | {"walker2d"}, key=setting_order):
         s = at(name)
-        timed = [m for m in s.measured() if any(r.seconds["whole"] for r in s.groups[m].runs)]
+        # the paper's methods only: a variant (e.g. "N-SDE (bf16)") has no place in its order
+        timed = [m for m in s.measured() if m in TIME_RANK and any(r.seconds["whole"] for r in s.groups[m].runs)]
         claim = (f"{name}: wall time per 1,000 env steps grows SAC < N-ODE < L-SDE < L-ODE ~ N-SDE << MBPO (§14 item 7; "
                  "the paper's walker2d ratios 1 : 2 : 3 : 4 : 4 : 18 on one A100)")
         if len(timed) < 2:
