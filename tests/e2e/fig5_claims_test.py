@@ -333,6 +333,13 @@ def main():
                     fail(f"{name} missing or empty")
             check_claims(figures)
             check_table(figures)
+            # A replot of the same files gives the same bytes, PDFs included (no creation date).
+            before = {n: open(os.path.join(figures, n), "rb").read() for n in sorted(os.listdir(figures))}
+            again = run("plot", sweep, cwd=tmp)
+            after = {n: open(os.path.join(figures, n), "rb").read() for n in sorted(os.listdir(figures))}
+            changed = [n for n in before if before[n] != after.get(n)]
+            if again.returncode != 0 or changed or set(after) != set(before):
+                fail(f"a replot changed {changed or sorted(set(after) ^ set(before))} (exit {again.returncode})")
             # The C++ aggregate agrees with the table on the final return of the finished cells.
             summary = {r["group"]: r for r in csv.DictReader(open(os.path.join(sweep, "summary.csv")))}
             sac = [r for g, r in summary.items() if g.startswith("config=hopper/sac") and r["metric"] == "final_return"]

@@ -70,7 +70,10 @@ def read_csv(path):
 def save(fig, out_dir, name):
     for ext in ("png", "pdf"):
         path = os.path.join(out_dir, f"{name}.{ext}")
-        fig.savefig(path + ".tmp", format=ext, dpi=130, bbox_inches="tight")
+        # no creation date in the PDF: the same files draw the same bytes (a replot of committed
+        # results changes nothing)
+        metadata = {"CreationDate": None} if ext == "pdf" else None
+        fig.savefig(path + ".tmp", format=ext, dpi=130, bbox_inches="tight", metadata=metadata)
         os.replace(path + ".tmp", path)
     plt.close(fig)
     print(os.path.join(out_dir, name + ".png"))
