@@ -186,7 +186,7 @@ class PyEnv {
 class PyModel {
  public:
   explicit PyModel(experiments::RunModels loaded) : loaded_(std::move(loaded)) {}
-  dynamics::TransitionModel& model() const { return *loaded_.models->top; }
+  dynamics::TransitionModel& model() const { return loaded_.models->model(); }
   const experiments::RunModels& loaded() const { return loaded_; }
 
  private:

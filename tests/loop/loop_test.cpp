@@ -115,7 +115,7 @@ TEST_P(Checkpoint, RestoresEveryNamedEntryAndTheNextEpochAgrees) {
   EXPECT_TRUE(same_parameters(*b.agent.actor(), *a.agent.actor()));
   EXPECT_TRUE(same_parameters(*b.agent.target_critic(), *a.agent.target_critic()));
   if (a.models) {
-    EXPECT_TRUE(same_parameters(*b.models->top, *a.models->top));
+    EXPECT_TRUE(same_parameters(b.models->model(), a.models->model()));
     EXPECT_EQ(b.models->model_epochs(), a.models->model_epochs());
     EXPECT_EQ(b.models->gan_iterations(), a.models->gan_iterations());
   }

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   configure_runtime(1);
   const std::uint64_t env_seed = std::strtoull(argv[2], nullptr, 10), seed = std::strtoull(argv[3], nullptr, 10);
   auto loaded = experiments::load_run_models(argv[1]);
-  auto& model = *loaded.models->top;
+  auto& model = loaded.models->model();
   auto env = envs::make_env("stoch-cartpole", env_seed);
   const auto obs = env->reset(env_seed);
   agents::Sac agent(agents::SacDims::from_env(env->spec()), agents::SacConfig::cartpole(), seed);

@@ -139,14 +139,14 @@ class Adaptation {
     TargetData d;
     d.train = train::collect_random_windows(*env, c_.target_data.windows, c_.target_data.window, rng);
     d.val = train::collect_random_windows(*env, c_.target_data.val_windows, c_.target_data.window, rng);
-    d.stats = c_.target_stats == TargetStats::target ? train::window_standardizer(d.train) : sources_.models->ode->standardizer();
+    d.stats = c_.target_stats == TargetStats::target ? train::window_standardizer(d.train) : sources_.models->get<dynamics::NeuralOde>()->standardizer();
     return d;
   }
 
   // The source drift under a new remap, in the target statistics (spec §9.2).
   std::shared_ptr<dynamics::NeuralOde> augmented_ode(const TargetData& d, at::Generator& gen,
                                                      std::vector<at::Tensor>& remap_params) const {
-    const auto& source = *sources_.models->ode;
+    const auto& source = *sources_.models->get<dynamics::NeuralOde>();
     auto m = std::make_shared<dynamics::NeuralOde>(dims_, source.config());
     nn::copy_state(*m, source);
     m->set_standardizer(d.stats);
@@ -178,7 +178,7 @@ class Adaptation {
     auto gen = nn::make_generator(Rng::derive_seed(c_.fit.seed, cell + "/train"));
     std::vector<at::Tensor> params;
     auto m = augmented_ode(d, gen, params);
-    const auto& source_sde = *sources_.models->sde;
+    const auto& source_sde = *sources_.models->get<dynamics::NeuralSde>();
     auto sde = std::make_shared<dynamics::NeuralSde>(m, source_sde.config());
     // The source diffusion and drift field (the remap has no source counterpart); the copy also
     // brings the source statistics into both modules, so the target ones are set again after it.
@@ -217,7 +217,7 @@ class Adaptation {
   // the scaler refit and the elites re-selected.
   std::shared_ptr<dynamics::GaussianEnsemble> fit_augmented_ensemble(double L, const std::string& cell,
                                                                      MetricsLog& metrics) const {
-    const auto& source = *sources_.ensemble->ens;
+    const auto& source = *sources_.ensemble->get<dynamics::GaussianEnsemble>();
     auto gen = nn::make_generator(Rng::derive_seed(c_.fit.seed, cell + "/train"));
     auto m = std::make_shared<dynamics::GaussianEnsemble>(dims_, source.config(), gen);
     nn::copy_state(*m, source);
@@ -251,9 +251,9 @@ class Adaptation {
     return agents::adapted_policy(inverse, source_policy, source_model);
   }
 
-  TransitionFn source_ode_step() const { return deterministic_step(sources_.models->ode); }
+  TransitionFn source_ode_step() const { return deterministic_step(sources_.models->get<dynamics::NeuralOde>()); }
   TransitionFn source_ensemble_step(const std::string& cell) const {
-    auto model = sources_.ensemble->ens;
+    auto model = sources_.ensemble->get<dynamics::GaussianEnsemble>();
     auto gen = nn::make_generator(Rng::derive_seed(c_.fit.seed, cell + "/source.elites"));
     return [model, gen](const at::Tensor& obs, const at::Tensor& action) mutable {
       return model->random_elite_mean(obs, action, gen).next_obs;

@@ -122,9 +122,9 @@ void run_cartpole_policy_in_model(const CartpolePolicyInModelConfig& c, const st
         train_env = std::move(real_for_resets);
       } else {
         std::shared_ptr<dynamics::TransitionModel> model =
-            kind == PolicyEnv::ode   ? std::static_pointer_cast<dynamics::TransitionModel>(models->ode)
-            : kind == PolicyEnv::sde ? std::static_pointer_cast<dynamics::TransitionModel>(models->sde)
-                                     : std::static_pointer_cast<dynamics::TransitionModel>(ensemble->ens);
+            kind == PolicyEnv::ode   ? std::static_pointer_cast<dynamics::TransitionModel>(models->get<dynamics::NeuralOde>())
+            : kind == PolicyEnv::sde ? std::static_pointer_cast<dynamics::TransitionModel>(models->get<dynamics::NeuralSde>())
+                                     : std::static_pointer_cast<dynamics::TransitionModel>(ensemble->get<dynamics::GaussianEnsemble>());
         const bool sample =
             kind == PolicyEnv::sde || (kind == PolicyEnv::ens && c.ensemble_sampling == EnsembleStep::gaussian);
         train_env = std::make_unique<dynamics::LearnedEnv>(std::move(real_for_resets), model, envs::TaskOptions{},

@@ -80,7 +80,7 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
   Rng eval_rng = Rng::derive(c.fit.seed, "eval.windows");
   auto eval_env = envs::make_env(c.fit.env, c.fit.env_options, Rng::derive(c.fit.seed, "eval.env").next_u64());
   const auto real = train::collect_random_windows(*eval_env, c.eval_windows, c.fit.data.window, eval_rng);
-  const auto st = models.top->standardizer();
+  const auto st = models.model().standardizer();
   torch::NoGradGuard no_grad;
   const auto real_std = st.obs_to_model(real.obs);  // [N, T, S], the paper's standardised units
   const auto act_std = st.act_to_model(real.actions);
@@ -88,10 +88,10 @@ void run_cartpole_transition(const CartpoleTransitionConfig& c, const std::files
   const int T = c.fit.data.window;
   std::vector<std::pair<std::string, at::Tensor>> paths{
       {"real", real_std},
-      {"ode", models.ode->rollout(real_std.select(1, 0), act_std, T, c10::nullopt)},
-      {"sde", models.sde->rollout(real_std.select(1, 0), act_std, T, noise)}};
+      {"ode", models.get<dynamics::NeuralOde>()->rollout(real_std.select(1, 0), act_std, T, c10::nullopt)},
+      {"sde", models.get<dynamics::NeuralSde>()->rollout(real_std.select(1, 0), act_std, T, noise)}};
   if (ensemble) {  // the ensemble works in raw units; its paths are standardised like the others
-    auto& ens = *ensemble->ens;
+    auto& ens = *ensemble->get<dynamics::GaussianEnsemble>();
     std::vector<at::Tensor> steps{real.obs.select(1, 0)};
     for (int t = 0; t + 1 < T; ++t) {
       const auto& s = steps.back();

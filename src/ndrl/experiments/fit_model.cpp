@@ -93,7 +93,7 @@ void run_fit_model(const train::FitModelConfig& c, const std::filesystem::path& 
   if (!fitted) stages.finished();
   YAML::Node manifest(YAML::NodeType::Map);
   manifest["latest"] = "model.pt";
-  manifest["kind"] = models.top->kind();
+  manifest["kind"] = models.model().kind();
   manifest["env"] = c.env;
   manifest["phase"] = "done";
   write_file_atomic(dir.checkpoints() / "manifest.yaml", yaml_text(manifest));
@@ -157,8 +157,8 @@ void run_sample(const std::filesystem::path& run_dir, const SampleOptions& optio
   }
   auto gen = nn::make_generator(Rng::derive(options.seed, "sample.model").next_u64());
   torch::NoGradGuard no_grad;
-  const auto st = m.top->standardizer();
-  const auto path = st.obs_from_model(m.top->rollout(st.obs_to_model(obs0), st.act_to_model(actions), horizon, gen))
+  const auto st = m.model().standardizer();
+  const auto path = st.obs_from_model(m.model().rollout(st.obs_to_model(obs0), st.act_to_model(actions), horizon, gen))
                         .contiguous();  // [E, T, S]
   path.select(1, 0).copy_(obs0);  // t = 0 is the real state itself (no round trip through the scaling)
   for (int e = 0; e < E; ++e)

@@ -13,7 +13,7 @@
 namespace ndrl::experiments {
 
 struct RunModels {
-  std::unique_ptr<train::FittedModels> models;  // `top` is the model the run trained
+  std::unique_ptr<train::FittedModels> models;  // model() is the model the run trained
   std::string env;                              // the env they were fitted on, with its options
   YAML::Node env_options;
   std::filesystem::path file;                   // the checkpoint they came from

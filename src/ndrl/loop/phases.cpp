@@ -81,7 +81,7 @@ ActionSource policy_actions(RunState& s) {
 
 ActionSource planner_actions(RunState& s) {
   auto model_state = std::make_shared<dynamics::ModelState>();
-  dynamics::TransitionModel& model = *s.models->top;
+  dynamics::TransitionModel& model = s.models->model();
   return {[&s, &model, model_state](int t, const at::Tensor& obs, const nn::Standardizer& stats, at::Generator& gen) {
             torch::NoGradGuard no_grad;
             if (t == 0) *model_state = model.init(obs, gen);  // latent: z_0 ~ N(0, I)
@@ -189,7 +189,7 @@ double refit_and_roll_out(RunState& s, int horizon, EpochStreams& streams) {
   const auto fit = s.models->ensemble_trainer().fit(
       dynamics::make_ensemble_data(pool.obs, pool.action, pool.reward, pool.next_obs), streams.gen);
   const double fit_s = seconds_since(fit_start);
-  const auto rollout = agents::rollout_model(*s.models->top, s.agent, s.replay, *s.model_pool, s.task, horizon,
+  const auto rollout = agents::rollout_model(s.models->model(), s.agent, s.replay, *s.model_pool, s.task, horizon,
                                              s.config.mbpo.rollout_batch, streams.gen, streams.rng);
   const auto at = s.progress.env_steps;
   s.metrics.add(at, "mbpo", "ensemble_epochs", fit.epochs);
@@ -275,7 +275,7 @@ void write_predictions(RunState& s, const RunDir& dir, at::Generator& gen) {
   at::Tensor pred;
   {
     torch::NoGradGuard no_grad;
-    pred = s.models->top->rollout(real.select(1, 0), val.actions.slice(0, 0, n), real.size(1), gen);
+    pred = s.models->model().rollout(real.select(1, 0), val.actions.slice(0, 0, n), real.size(1), gen);
   }
   const int T = static_cast<int>(real.size(1)), S = s.spec.obs_dim;
   std::string text = "source,window,fraction,t,energy_distance";

@@ -193,6 +193,19 @@ FittedModels::FittedModels(const FitModelConfig& config, const envs::EnvSpec& sp
   checkpoint_.add("model", *top);
 }
 
+std::vector<std::shared_ptr<dynamics::TransitionModel>> FittedModels::parts() const {
+  std::vector<std::shared_ptr<dynamics::TransitionModel>> out{top};
+  for (const std::shared_ptr<dynamics::TransitionModel>& m :
+       std::initializer_list<std::shared_ptr<dynamics::TransitionModel>>{ode, sde, lode, lsde, ens})
+    if (m && m != top) out.push_back(m);
+  return out;
+}
+
+void FittedModels::throw_missing_part() const {
+  throw Error(ExitCode::failure, std::string("fitted models: a fit of model ") + enum_name(config_.model) +
+                                     " holds no model of the class asked for");
+}
+
 FittedModels::~FittedModels() = default;
 
 void FittedModels::fit(envs::Env& env, MetricsLog& metrics, const std::filesystem::path& resume_file) {

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <torch/optim/adam.h>
 
@@ -163,6 +164,23 @@ class FittedModels {
     gan_iterations_ = gan_iterations;
   }
 
+  // The configured model: what a run plans with, rolls out, samples and saves.
+  dynamics::TransitionModel& model() const { return *top; }
+  // The fitted model of class M: the configured one, or the drift it holds (an N-SDE holds its
+  // N-ODE, an L-SDE its L-ODE); e.g. get<dynamics::NeuralOde>() of an N-SDE fit is its drift.
+  // Error naming the configured kind when this fit holds no M.
+  template <class M>
+  std::shared_ptr<M> get() const {
+    for (const auto& part : parts())
+      if (auto typed = std::dynamic_pointer_cast<M>(part)) return typed;
+    throw_missing_part();
+  }
+
+ private:
+  // The configured model first, then every other model it holds.
+  std::vector<std::shared_ptr<dynamics::TransitionModel>> parts() const;
+  [[noreturn]] void throw_missing_part() const;
+
   // The models the configured kind needs: sde holds ode as its drift, lsde holds lode.
   std::shared_ptr<dynamics::NeuralOde> ode;
   std::shared_ptr<dynamics::NeuralSde> sde;
@@ -171,7 +189,6 @@ class FittedModels {
   std::shared_ptr<dynamics::GaussianEnsemble> ens;
   std::shared_ptr<dynamics::TransitionModel> top;  // the configured model
 
- private:
   void fit_gan(dynamics::TransitionModel& model, const WindowSet& train_w, const WindowSet& gan_w,
                int iterations, MetricsLog& metrics, at::Generator& gen);
 
