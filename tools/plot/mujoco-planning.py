@@ -898,8 +898,7 @@ def claims_of(groups, run_dirs):
     # §14 item 7: wall time
     for name in sorted(set(names) | {"walker2d"}, key=setting_order):
         s = at(name)
-        # the paper's methods only: a variant (e.g. "N-SDE (bf16)") has no place in its order
-        timed = [m for m in s.measured() if m in TIME_RANK and any(r.seconds["whole"] for r in s.groups[m].runs)]
+        timed = [m for m in s.measured() if any(r.seconds["whole"] for r in s.groups[m].runs)]
         claim = (f"{name}: wall time per 1,000 env steps grows SAC < N-ODE < L-SDE < L-ODE ~ N-SDE << MBPO (§14 item 7; "
                  "the paper's walker2d ratios 1 : 2 : 3 : 4 : 4 : 18 on one A100)")
         if len(timed) < 2:
@@ -979,7 +978,7 @@ def reach_sac(s, methods):
     faster, diffs = {}, []
     for m in methods:
         sign, d, se = compare(counted(per_seed[m]), counted(per_seed["sac"]))
-        faster[m] = True if sign < 0 else False if sign > 0 or (se == 0 and d >= 0) else None
+        faster[m] = True if sign < 0 else False if sign > 0 or se == 0 else None  # se 0 and sign 0: a tie
         spread = ("one seed on a side: no noise estimate" if se is None else
                   f"+- {se:,.0f}, standard error over seeds; within noise if |difference| <= {NOISE:g} se")
         diffs.append(f"{NAMES.get(m, m)} minus SAC {d:+,.0f} env steps ({spread})")

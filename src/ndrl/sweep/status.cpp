@@ -168,7 +168,8 @@ int print_sweep_status(const Sweep& sweep) {
     }
     const bool gone =
         s.state == CellState::running && s.slurm_job.empty() && !running_here(s) && s.host == hostname();
-    if (const auto it = slurm_state.find(cell.index); it != slurm_state.end()) note = "slurm " + it->second;
+    if (const auto it = slurm_state.find(cell.index); it != slurm_state.end())
+      note = "slurm " + it->second + (note.empty() ? "" : "; " + note);
     else if (gone) note = "its process is gone (interrupted; a rerun resumes it)";
     if (s.state == CellState::running && gone) cost.state = CellState::interrupted;
     if (s.state == CellState::running && !gone) ++running_now;

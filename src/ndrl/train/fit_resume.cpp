@@ -106,13 +106,13 @@ void FitResume::save(const LoopState& state, at::Generator& gen, const MetricsLo
   at::Tensor header = torch::tensor(
       {static_cast<double>(state.next_epoch), state.complete ? 1.0 : 0.0, static_cast<double>(state.tensors.size())},
       torch::kDouble);
-  for (const auto& [name, list] : state.values)
+  std::vector<at::Tensor> value_tensors;
+  for (const auto& [name, list] : state.values) {
     if (name.empty() || name.find('\n') != std::string::npos)
       throw Error(ExitCode::failure, "fit resume: value name '" + name + "' is empty or holds a newline");
-  at::Tensor names_bytes = nn::bytes_tensor(joined_names(state.values));
-  std::vector<at::Tensor> value_tensors;
-  for (const auto& [name, list] : state.values)
     value_tensors.push_back(torch::tensor(list, torch::kDouble).reshape({static_cast<std::int64_t>(list.size())}));
+  }
+  at::Tensor names_bytes = nn::bytes_tensor(joined_names(state.values));
   at::Tensor gen_state = gen.get_state();
   nn::MetricsTensors saved_metrics(metrics ? *metrics : MetricsLog());
   std::vector<at::Tensor> tensors = state.tensors;
