@@ -283,6 +283,33 @@ done
   fail "fig5-grid run with a missing binary does not name it"
 "$root/scripts/fig5-grid" run "$ndrl" 1m 2>&1 | grep -q "DELAY = 1m: must be a whole number" ||
   fail "fig5-grid run with a bad delay does not name it"
+"$root/scripts/fig5-grid" status /no/such/ndrl >"$tmp/grid.log" 2>&1
+[ $? -eq 2 ] || fail "fig5-grid status with a missing binary did not exit 2: $(cat "$tmp/grid.log")"
+
+# fig5-grid seed: a published tier with no live directory is copied there whole, without what
+# `ndrl plot` writes at its top nor the cells' checkpoint folders; a live directory that exists is never touched.
+pub="$tmp/grid-published" live="$tmp/grid-live"
+mkdir -p "$pub/fig5-tier1/cells/000-a/checkpoints" "$pub/fig5-tier1/figures" "$pub/fig5-tier3"
+echo "epochs_done: 2" >"$pub/fig5-tier1/cells/000-a/checkpoints/manifest.yaml"
+echo "name: fig5-tier1" >"$pub/fig5-tier1/sweep.yaml"
+echo "state: done" >"$pub/fig5-tier1/cells/000-a/sweep-status"
+echo "x" >"$pub/fig5-tier1/figures/iqm.png"
+echo "x" >"$pub/fig5-tier1/summary.csv"
+echo "not a sweep" >"$pub/fig5-tier3/notes.txt"
+NDRL_LIVE_DIR="$live" NDRL_PUBLISHED_DIR="$pub" "$root/scripts/fig5-grid" seed >"$tmp/grid.log" 2>&1 ||
+  fail "fig5-grid seed failed: $(cat "$tmp/grid.log")"
+cmp -s "$pub/fig5-tier1/cells/000-a/sweep-status" "$live/fig5-tier1/cells/000-a/sweep-status" ||
+  fail "fig5-grid seed did not copy a cell's status"
+[ -e "$live/fig5-tier1/figures" ] || [ -e "$live/fig5-tier1/summary.csv" ] &&
+  fail "fig5-grid seed copied the plot's outputs"
+[ -e "$live/fig5-tier1/cells/000-a/checkpoints" ] &&
+  fail "fig5-grid seed copied a checkpoint manifest whose checkpoints are not published"
+[ -e "$live/fig5-tier3" ] && fail "fig5-grid seed made a live tier from a directory with no sweep.yaml"
+[ "$(find "$live" -maxdepth 1 -name '.seed-*' | wc -l)" -eq 0 ] || fail "fig5-grid seed left its staging directory"
+echo "state: running" >"$live/fig5-tier1/cells/000-a/sweep-status"
+NDRL_LIVE_DIR="$live" NDRL_PUBLISHED_DIR="$pub" "$root/scripts/fig5-grid" seed >"$tmp/grid.log" 2>&1
+grep -q "state: running" "$live/fig5-tier1/cells/000-a/sweep-status" ||
+  fail "fig5-grid seed overwrote a live tier"
 
 [ "$failures" -eq 0 ] && echo "sweep local tests: all passed" || echo "sweep local tests: $failures failed"
 exit $((failures > 0))
