@@ -216,6 +216,16 @@ minutes=$(printf '%s' "$row" | cut -c74-82 | sed 's/ min$//')
 awk -v m="$minutes" -v extra=$((t1 - t0 + 1)) 'BEGIN { exit !(m * 60 >= 300 - 3 && m * 60 <= 300 + extra + 3) }' ||
   fail "running cell's time so far is '$minutes' min, want 300 s to $((300 + t1 - t0 + 1)) s"
 kill "$holder" 2>/dev/null
+wait "$holder" 2>/dev/null
+# Once that process is gone, the cell shows and counts as interrupted, not running.
+"$ndrl" sweep status "$twin" >"$tmp/status-gone.log" 2>&1
+row=$(grep '^1  *001-seed-1 ' "$tmp/status-gone.log")
+case "$row" in
+  *" interrupted "*"its process is gone"*) ;;
+  *) fail "status row of a cell whose process is gone: '$row'" ;;
+esac
+grep -q "^4 cells: 3 done 0 running 0 failed 1 interrupted 0 pending$" "$tmp/status-gone.log" ||
+  fail "status counts with a cell whose process is gone: $(grep '^4 cells' "$tmp/status-gone.log")"
 
 # Aggregation: summary.csv's row for W1 of the N-ODE's x at t=3, recomputed from the four
 # cells' distribution_match.csv (mean, population std, IQM of 4 = mean of the middle two).

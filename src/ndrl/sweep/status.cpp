@@ -147,8 +147,12 @@ int print_sweep_status(const Sweep& sweep) {
   std::printf("%-5s %-40s %-11s %5s %7s %9s  %s\n", "cell", "dir", "state", "exit", "attempt", "elapsed", "note");
   for (const auto& cell : sweep.cells) {
     const CellStatus s = read_cell_status(sweep.cell_dir(cell));
-    ++counts[s.state];
-    CellCost cost{cell.group(), s.state, std::nullopt, 0.0, std::nullopt};
+    // A cell recorded as running here whose process is gone counts, and shows, as interrupted.
+    const bool gone =
+        s.state == CellState::running && s.slurm_job.empty() && !running_here(s) && s.host == hostname();
+    const CellState shown = gone ? CellState::interrupted : s.state;
+    ++counts[shown];
+    CellCost cost{cell.group(), shown, std::nullopt, 0.0, std::nullopt};
     if (s.state == CellState::done) {
       cost.cost_s = cell_cost(sweep.cell_dir(cell), s);
     } else if (fs::exists(sweep.cell_dir(cell) / "config.yaml")) {
@@ -166,22 +170,19 @@ int print_sweep_status(const Sweep& sweep) {
       elapsed = format_duration(*cost.cost_s);
       note = "elapsed: its epochs' time over " + std::to_string(s.attempt) + " attempts";
     }
-    const bool gone =
-        s.state == CellState::running && s.slurm_job.empty() && !running_here(s) && s.host == hostname();
     if (const auto it = slurm_state.find(cell.index); it != slurm_state.end())
       note = "slurm " + it->second + (note.empty() ? "" : "; " + note);
-    else if (gone) note = "its process is gone (interrupted; a rerun resumes it)";
-    if (s.state == CellState::running && gone) cost.state = CellState::interrupted;
-    if (s.state == CellState::running && !gone) ++running_now;
+    else if (gone) note = "its process is gone (a rerun resumes it)";
+    if (shown == CellState::running) ++running_now;
     costs.push_back(cost);
-    if (s.state == CellState::running && !gone) {
+    if (shown == CellState::running) {
       if (s.started_unix > 0) elapsed = format_duration(now_unix() - s.started_unix);  // so far
       // Where its run says it is; a run of an older build: the last line it logged.
       std::string where = cell_progress(sweep.cell_dir(cell));
       if (where.empty()) where = last_log_message(sweep.cell_dir(cell));
       if (!where.empty()) note += (note.empty() ? "" : "; ") + where;
     }
-    std::printf("%-5d %-40s %-11s %5d %7d %9s  %s\n", cell.index, cell.name.c_str(), state_name(s.state), s.exit_code,
+    std::printf("%-5d %-40s %-11s %5d %7d %9s  %s\n", cell.index, cell.name.c_str(), state_name(shown), s.exit_code,
                 s.attempt, elapsed.c_str(), note.c_str());
   }
   std::printf("%zu cells:", sweep.cells.size());
