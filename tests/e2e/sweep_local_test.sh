@@ -226,6 +226,14 @@ case "$row" in
 esac
 grep -q "^4 cells: 3 done 0 running 0 failed 1 interrupted 0 pending$" "$tmp/status-gone.log" ||
   fail "status counts with a cell whose process is gone: $(grep '^4 cells' "$tmp/status-gone.log")"
+# Recorded as running on another host (a copy of the sweep): running, and the row says where.
+sed -i "s/^host: .*/host: not-$(hostname)/" "$twin/cells/001-seed-1/sweep-status"
+"$ndrl" sweep status "$twin" >"$tmp/status-elsewhere.log" 2>&1
+row=$(grep '^1  *001-seed-1 ' "$tmp/status-elsewhere.log")
+case "$row" in
+  *" running "*"running on host not-$(hostname), as its last write says"*) ;;
+  *) fail "status row of a cell running on another host: '$row'" ;;
+esac
 
 # Aggregation: summary.csv's row for W1 of the N-ODE's x at t=3, recomputed from the four
 # cells' distribution_match.csv (mean, population std, IQM of 4 = mean of the middle two).

@@ -173,6 +173,8 @@ int print_sweep_status(const Sweep& sweep) {
     if (const auto it = slurm_state.find(cell.index); it != slurm_state.end())
       note = "slurm " + it->second + (note.empty() ? "" : "; " + note);
     else if (gone) note = "its process is gone (a rerun resumes it)";
+    else if (s.state == CellState::running && s.slurm_job.empty() && s.host != hostname())
+      note = "running on host " + s.host + ", as its last write says (this machine cannot see that process)";
     if (shown == CellState::running) ++running_now;
     costs.push_back(cost);
     if (shown == CellState::running) {
