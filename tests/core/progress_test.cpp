@@ -173,6 +173,21 @@ TEST_F(RunEtaTest, ResumedRunCountsTheUnitsOfThisProcess) {
   EXPECT_EQ(status()["state"].as<std::string>(), "stopped");
 }
 
+TEST_F(RunEtaTest, OnceASecondUnitHasFinishedTheFirstOneIsLeftOut) {
+  begin_run(dir, "experiment: x\n");
+  plan_run("epoch", 10, 0);
+  t += 100;
+  unit_done(1);  // the first epoch: warm-up and the first model round, 100 s
+  EXPECT_EQ(run_eta_text(), "run: epoch 2/10, ETA 15m 00s") << "one epoch in 100 s, 9 to go";
+  t += 20;
+  unit_done(2);  // a later epoch, 20 s: 8 to go at 20 s each, not at the 60 s mean of both
+  EXPECT_EQ(run_eta_text(), "run: epoch 3/10, ETA 2m 40s");
+  t += 40;
+  unit_done(4);  // 3 epochs in 60 s since the first one: 6 to go at 20 s each
+  EXPECT_EQ(run_eta_text(), "run: epoch 5/10, ETA 2m 00s");
+  end_run(dir, false);
+}
+
 TEST_F(RunEtaTest, StagesCountTheOnesDoneBefore) {
   begin_run(dir, "experiment: x\n");
   {
