@@ -6,21 +6,21 @@ state: running
 pid: 12319
 host: vm
 started_utc: 2026-12-18T07:35:36Z
-updated_utc: 2026-12-18T08:05:46Z
-updated_unix: 1797581146
+updated_utc: 2026-12-18T08:51:18Z
+updated_unix: 1797583878
 run_unit: epoch
 run_total: 20
-run_done: 2.5087999999999999
-run_rate_per_s: 0.0013864949937537952
-run_eta_s: 12615.407973918709
+run_done: 6.9795999999999996
+run_rate_per_s: 0.0015366766022839322
+run_eta_s: 8473.0905518103391
 run_eta_estimate: false
-phase: epoch 3/20 env steps
-phase_done: 2544
+phase: epoch 7/20 env steps
+phase_done: 4898
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 3/20 env steps: 2544/5000 steps (51%), 11.5 steps/s, elapsed 3m 41s, ETA 3m 33s; run: epoch 3/20, ETA 3h 30m"
-phase_rate_per_s: 11.512741363637859
-phase_eta_s: 213.32886081824907
-env_steps: 12432
-last_eval_return: 393.45118381034678
-last_eval_env_steps: 10000
+phase_line: "epoch 7/20 env steps: 4898/5000 steps (98%), 10.8 steps/s, elapsed 7m 32s, ETA 9s; run: epoch 7/20, ETA 2h 21m"
+phase_rate_per_s: 10.837416881187286
+phase_eta_s: 9.4118368904920686
+env_steps: 34639
+last_eval_return: 481.59086829096691
+last_eval_env_steps: 30000

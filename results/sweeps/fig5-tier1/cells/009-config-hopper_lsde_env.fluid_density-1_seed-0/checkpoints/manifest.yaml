@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 2
-state: state-2.pt
-models: models-2.pt
+epochs_done: 6
+state: state-6.pt
+models: models-6.pt
 model_pool: false
 phase: running
