@@ -58,12 +58,14 @@ struct RunTrack {
   std::string experiment, config, seed, started_utc;
   std::string unit;
   int total = 0, done_at_start = 0, done = 0;
-  bool planned = false, unit_finished_here = false;
+  bool planned = false;
   double plan_s = 0.0;
-  // The first unit this process finished: once a later one has, the rate leaves out the time up
-  // to it (a run's start-up, its warm-up and its first, larger model round; a resume's restore).
-  int first_done = 0;
+  // The units done when this process first finished one (-1: none yet), and when: once a later
+  // one has finished, the rate leaves out the time up to it (a run's start-up, its warm-up and
+  // its first, larger model round; a resume's restore).
+  int first_done = -1;
   double first_done_s = 0.0;
+  bool unit_finished_here() const { return first_done >= 0; }
   std::vector<std::pair<std::string, double>> fields;
   double last_write_s = -1e300;
 };
@@ -140,12 +142,12 @@ std::optional<RunEta> run_eta(const State& s, double now) {
     }
   RunEta eta;
   eta.done_now = std::min<double>(r.total, r.done + fraction);
-  if (r.unit_finished_here && r.done > r.first_done)
+  if (r.unit_finished_here() && r.done > r.first_done)
     eta.e = estimate(eta.done_now - r.first_done, r.total - eta.done_now, now - r.first_done_s);
   else
     eta.e = estimate(eta.done_now - r.done_at_start, r.total - eta.done_now, now - r.plan_s);
   if (eta.done_now >= r.total) eta.e.eta_s = 0.0;
-  eta.estimate = !r.unit_finished_here;
+  eta.estimate = !r.unit_finished_here();
   return eta;
 }
 
@@ -297,7 +299,7 @@ void plan_run(const std::string& unit, int total, int done) {
   r.total = total;
   r.done = r.done_at_start = std::min(done, total);
   r.planned = true;
-  r.unit_finished_here = false;
+  r.first_done = -1;
   r.plan_s = now_s();
   write_status(s, r.plan_s, "running");
 }
@@ -308,8 +310,7 @@ void unit_done(int done) {
   if (s.runs.empty() || !s.runs.back().planned) return;
   RunTrack& r = s.runs.back();
   r.done = std::min(done, r.total);
-  if (r.done > r.done_at_start && !r.unit_finished_here) {
-    r.unit_finished_here = true;
+  if (r.done > r.done_at_start && !r.unit_finished_here()) {
     r.first_done = r.done;
     r.first_done_s = now_s();
   }
