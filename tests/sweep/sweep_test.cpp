@@ -331,7 +331,10 @@ TEST_F(SweepTest, StatusGivesAResumedCellItsWholeRunTime) {
     const auto at = out.find(name);
     return at == std::string::npos ? std::string() : out.substr(at, out.find('\n', at) - at);
   };
-  EXPECT_NE(row(sweep.cells[0].name).find(" 90.0 min  elapsed: its epochs' time over 3 attempts"), std::string::npos)
+  EXPECT_NE(row(sweep.cells[0].name)
+                .find(" 90.0 min  elapsed: its epochs' times summed over 3 attempts (work lost to an interruption "
+                      "left out)"),
+            std::string::npos)
       << out;
   EXPECT_NE(row(sweep.cells[1].name).find(" 10.0 min"), std::string::npos) << out;
   EXPECT_EQ(row(sweep.cells[1].name).find("attempts"), std::string::npos) << out;

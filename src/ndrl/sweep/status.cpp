@@ -168,7 +168,8 @@ int print_sweep_status(const Sweep& sweep) {
     // A resumed cell's status keeps its last attempt only: show its whole run time instead.
     if (s.state == CellState::done && s.attempt > 1 && cost.cost_s) {
       elapsed = format_duration(*cost.cost_s);
-      note = "elapsed: its epochs' time over " + std::to_string(s.attempt) + " attempts";
+      note = "elapsed: its epochs' times summed over " + std::to_string(s.attempt) +
+             " attempts (work lost to an interruption left out)";
     }
     if (const auto it = slurm_state.find(cell.index); it != slurm_state.end())
       note = "slurm " + it->second + (note.empty() ? "" : "; " + note);
