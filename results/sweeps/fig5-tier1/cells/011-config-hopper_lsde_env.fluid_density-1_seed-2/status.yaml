@@ -6,19 +6,21 @@ state: running
 pid: 4154
 host: vm
 started_utc: 2026-12-18T11:13:33Z
-updated_utc: 2026-12-18T11:17:38Z
-updated_unix: 1797592658
+updated_utc: 2026-12-18T12:01:19Z
+updated_unix: 1797595279
 run_unit: epoch
 run_total: 20
-run_done: 0.20660000000000001
-run_rate_per_s: 0.00084339254727236511
-run_eta_s: 23468.786941518847
-run_eta_estimate: true
-phase: epoch 1/20 env steps
-phase_done: 1033
+run_done: 4.7145999999999999
+run_rate_per_s: 0.0016450367367151976
+run_eta_s: 9291.8289657906498
+run_eta_estimate: false
+phase: epoch 5/20 env steps
+phase_done: 3573
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 1/20 env steps: 1033/5000 steps (21%), 10.3 steps/s, elapsed 1m 40s, ETA 6m 24s; run: epoch 1/20, ETA 6h 31m (estimate until one epoch has finished)"
-phase_rate_per_s: 10.321798057630096
-phase_eta_s: 384.33226244602878
-env_steps: 990
+phase_line: "epoch 5/20 env steps: 3573/5000 steps (71%), 10.8 steps/s, elapsed 5m 32s, ETA 2m 12s; run: epoch 5/20, ETA 2h 34m"
+phase_rate_per_s: 10.774009659613254
+phase_eta_s: 132.44836834972949
+env_steps: 23400
+last_eval_return: 623.09909435488862
+last_eval_env_steps: 20000

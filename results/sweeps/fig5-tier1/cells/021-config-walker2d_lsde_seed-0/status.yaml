@@ -6,19 +6,21 @@ state: running
 pid: 4158
 host: vm
 started_utc: 2026-12-18T11:14:50Z
-updated_utc: 2026-12-18T11:17:31Z
-updated_unix: 1797592651
+updated_utc: 2026-12-18T12:01:11Z
+updated_unix: 1797595271
 run_unit: epoch
 run_total: 20
-run_done: 0.065799999999999997
-run_rate_per_s: 0.00041000112029260515
-run_eta_s: 48619.867150054561
-run_eta_estimate: true
-phase: epoch 1/20 env steps
-phase_done: 329
+run_done: 4.4707999999999997
+run_rate_per_s: 0.0016076733442574708
+run_eta_s: 9659.4249419320968
+run_eta_estimate: false
+phase: epoch 5/20 env steps
+phase_done: 2354
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 1/20 env steps: 329/5000 steps (7%), 11.0 steps/s, elapsed 30s, ETA 7m 06s; run: epoch 1/20, ETA 13h 30m (estimate until one epoch has finished)"
-phase_rate_per_s: 10.954601934136129
-phase_eta_s: 426.39614183008206
-env_steps: 243
+phase_line: "epoch 5/20 env steps: 2354/5000 steps (47%), 10.7 steps/s, elapsed 3m 41s, ETA 4m 08s; run: epoch 5/20, ETA 2h 40m"
+phase_rate_per_s: 10.651279527021735
+phase_eta_s: 248.42085810322013
+env_steps: 22266
+last_eval_return: 109.68298462705945
+last_eval_env_steps: 20000
