@@ -15,6 +15,11 @@
 # and ends at 14 (the paper's int(14.825) at epoch 99). At horizon 14 the model pool holds up to
 # 14 x 2,000,000 transitions (about 3 GB of float32 for hopper, twice that while it is resized),
 # hence mem 8G per cell.
+#
+# MBPO's ensemble takes each batch's gradient from the backward pass written out
+# (ens_fit.manual_gradients: true; GaussianEnsemble::loss_and_gradients): the same loss and
+# gradient as autograd's to float rounding, about 0.8 of its CPU time a training step at batch
+# 128 (README, "Performance"), and the refits are most of MBPO's cost.
 #   ndrl sweep configs/sweeps/fig5-tier3.yaml --out results/sweeps/fig5-tier3 --jobs 2
 overrides: {epochs: 20, env.fluid_density: 1}
 grid:
@@ -23,9 +28,9 @@ cells:
   - {config: configs/mujoco/hopper-no-pos/sac.yaml}
   - {config: configs/mujoco/hopper-no-pos/sde.yaml}
   - {config: configs/mujoco/hopper-no-pos/lsde.yaml}
-  - {config: configs/mujoco/hopper-no-pos/mbpo.yaml, mbpo: {horizon_min_epoch: 4, horizon_max_epoch: 20, max_horizon: 15}}
+  - {config: configs/mujoco/hopper-no-pos/mbpo.yaml, mbpo: {horizon_min_epoch: 4, horizon_max_epoch: 20, max_horizon: 15}, ens_fit: {manual_gradients: true}}
   - {config: configs/mujoco/hopper-no-vel/sac.yaml}
   - {config: configs/mujoco/hopper-no-vel/sde.yaml}
   - {config: configs/mujoco/hopper-no-vel/lsde.yaml}
-  - {config: configs/mujoco/hopper-no-vel/mbpo.yaml, mbpo: {horizon_min_epoch: 4, horizon_max_epoch: 20, max_horizon: 15}}
+  - {config: configs/mujoco/hopper-no-vel/mbpo.yaml, mbpo: {horizon_min_epoch: 4, horizon_max_epoch: 20, max_horizon: 15}, ens_fit: {manual_gradients: true}}
 resources: {cpus: 1, mem: 8G, time: "24:00:00", max_parallel: 8}

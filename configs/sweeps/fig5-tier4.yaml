@@ -15,12 +15,17 @@
 # the run and ends at 14 (the paper's int(14.825) at epoch 99). At horizon 14 the model pool
 # holds up to 14 x 2,000,000 transitions (about 3 GB of float32 for hopper, twice that while it
 # is resized), hence mem 8G per cell.
+#
+# MBPO's ensemble takes each batch's gradient from the backward pass written out
+# (ens_fit.manual_gradients: true; GaussianEnsemble::loss_and_gradients): the same loss and
+# gradient as autograd's to float rounding, about 0.8 of its CPU time a training step at batch
+# 128 (README, "Performance"), and the refits are most of MBPO's cost.
 #   ndrl sweep configs/sweeps/fig5-tier4.yaml --out results/sweeps/fig5-tier4 --jobs 2
 overrides: {epochs: 20}
 grid:
   seed: [0, 1]
 cells:
-  - {config: configs/mujoco/hopper/mbpo.yaml, env.fluid_density: 1, mbpo: {horizon_min_epoch: 4, horizon_max_epoch: 20, max_horizon: 15}}
-  - {config: configs/mujoco/walker2d/mbpo.yaml}
+  - {config: configs/mujoco/hopper/mbpo.yaml, env.fluid_density: 1, mbpo: {horizon_min_epoch: 4, horizon_max_epoch: 20, max_horizon: 15}, ens_fit: {manual_gradients: true}}
+  - {config: configs/mujoco/walker2d/mbpo.yaml, ens_fit: {manual_gradients: true}}
   - {config: configs/mujoco/hopper/lode.yaml, env.fluid_density: 1}
 resources: {cpus: 1, mem: 8G, time: "24:00:00", max_parallel: 8}

@@ -310,7 +310,12 @@ at::Tensor GaussianEnsemble::loss_and_gradients(const at::Tensor& scaled, const 
   const auto err = mean - targets;
   const auto weighted_sq = err * err * inv_var;
   const double n = static_cast<double>(mean.size(1) * d);  // the per-member mean's count
-  auto loss = (weighted_sq.mean({1, 2}) + lv.mean({1, 2})).sum() + weight_decay_loss();
+  // The weight decay's value only (its gradient is added below): one dot product a layer.
+  auto loss = (weighted_sq.mean({1, 2}) + lv.mean({1, 2})).sum();
+  for (std::size_t l = 0; l < weights_.size(); ++l) {
+    const auto w = weights_[l].reshape({-1});
+    loss = loss + 0.5 * config_.weight_decay[l] * w.dot(w);
+  }
   // Backward: d/dmean = 2 err / var / n; d/dlv = (1 - err^2 / var) / n, through both softplus
   // bounds (d softplus(x)/dx = sigmoid(x)).
   const auto d_mean = err * inv_var * (2.0 / n);
@@ -324,9 +329,8 @@ at::Tensor GaussianEnsemble::loss_and_gradients(const at::Tensor& scaled, const 
     biases_[l].mutable_grad() = dz.sum(1, /*keepdim=*/true);
     if (l == 0) break;
     const auto dh = torch::bmm(dz, weights_[l].transpose(1, 2));  // [E, m, in_l]
-    // silu'(z) = s (1 + z (1 - s)), s = sigmoid(z)
-    const auto s_z = torch::sigmoid(pre[l - 1]);
-    dz = dh * s_z * (1.0 + pre[l - 1] * (1.0 - s_z));
+    // silu'(z) = s (1 + z (1 - s)), s = sigmoid(z): ATen's one fused kernel (autograd's own).
+    dz = at::silu_backward(dh, pre[l - 1]);
   }
   return loss;
 }
