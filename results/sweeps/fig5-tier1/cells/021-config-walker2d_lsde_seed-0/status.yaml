@@ -3,24 +3,24 @@ experiment: mujoco-planning
 config: /root/.local/state/ndrl/sweeps/fig5-tier1/configs/walker2d/lsde.yaml
 seed: 0
 state: running
-pid: 4158
+pid: 19464
 host: vm
-started_utc: 2026-12-18T11:14:50Z
-updated_utc: 2026-12-18T12:01:11Z
-updated_unix: 1797595271
+started_utc: 2026-12-18T12:24:33Z
+updated_utc: 2026-12-18T14:41:45Z
+updated_unix: 1797604905
 run_unit: epoch
 run_total: 20
-run_done: 4.4707999999999997
-run_rate_per_s: 0.0016076733442574708
-run_eta_s: 9659.4249419320968
+run_done: 19.6538
+run_rate_per_s: 0.0019016517416584684
+run_eta_s: 182.05226141883986
 run_eta_estimate: false
-phase: epoch 5/20 env steps
-phase_done: 2354
+phase: epoch 20/20 env steps
+phase_done: 3269
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 5/20 env steps: 2354/5000 steps (47%), 10.7 steps/s, elapsed 3m 41s, ETA 4m 08s; run: epoch 5/20, ETA 2h 40m"
-phase_rate_per_s: 10.651279527021735
-phase_eta_s: 248.42085810322013
-env_steps: 22266
-last_eval_return: 109.68298462705945
-last_eval_env_steps: 20000
+phase_line: "epoch 20/20 env steps: 3269/5000 steps (65%), 10.2 steps/s, elapsed 5m 22s, ETA 2m 50s; run: epoch 20/20, ETA 3m 02s"
+phase_rate_per_s: 10.160079035771878
+phase_eta_s: 170.37269039989246
+env_steps: 97967
+last_eval_return: 1896.4556210333205
+last_eval_env_steps: 95000

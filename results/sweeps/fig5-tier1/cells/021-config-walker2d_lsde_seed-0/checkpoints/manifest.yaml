@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 4
-state: state-4.pt
-models: models-4.pt
+epochs_done: 19
+state: state-19.pt
+models: models-19.pt
 model_pool: false
 phase: running
