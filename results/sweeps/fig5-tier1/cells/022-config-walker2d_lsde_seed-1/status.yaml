@@ -6,19 +6,21 @@ state: running
 pid: 25230
 host: vm
 started_utc: 2026-12-18T14:35:01Z
-updated_utc: 2026-12-18T14:41:43Z
-updated_unix: 1797604903
+updated_utc: 2026-12-18T14:50:36Z
+updated_unix: 1797605436
 run_unit: epoch
 run_total: 20
-run_done: 0.53300000000000003
-run_rate_per_s: 0.0013246660963728502
-run_eta_s: 14695.778848197135
-run_eta_estimate: true
-phase: epoch 1/20 env steps
-phase_done: 2665
+run_done: 1.6428
+run_rate_per_s: 0.0017566269112582308
+run_eta_s: 10450.255476759812
+run_eta_estimate: false
+phase: epoch 2/20 env steps
+phase_done: 3214
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 1/20 env steps: 2665/5000 steps (53%), 9.83 steps/s, elapsed 4m 31s, ETA 3m 57s; run: epoch 1/20, ETA 4h 04m (estimate until one epoch has finished)"
-phase_rate_per_s: 9.8331013003899077
-phase_eta_s: 237.46323043650645
-env_steps: 2530
+phase_line: "epoch 2/20 env steps: 3214/5000 steps (64%), 11.0 steps/s, elapsed 4m 51s, ETA 2m 42s; run: epoch 2/20, ETA 2h 54m"
+phase_rate_per_s: 11.029984339264313
+phase_eta_s: 161.92226072726447
+env_steps: 8141
+last_eval_return: 199.22355825552287
+last_eval_env_steps: 5000
