@@ -310,12 +310,7 @@ at::Tensor GaussianEnsemble::loss_and_gradients(const at::Tensor& scaled, const 
   const auto err = mean - targets;
   const auto weighted_sq = err * err * inv_var;
   const double n = static_cast<double>(mean.size(1) * d);  // the per-member mean's count
-  // The weight decay's value only (its gradient is added below): one dot product a layer.
-  auto loss = (weighted_sq.mean({1, 2}) + lv.mean({1, 2})).sum();
-  for (std::size_t l = 0; l < weights_.size(); ++l) {
-    const auto w = weights_[l].reshape({-1});
-    loss = loss + 0.5 * config_.weight_decay[l] * w.dot(w);
-  }
+  auto loss = (weighted_sq.mean({1, 2}) + lv.mean({1, 2})).sum() + weight_decay_loss();
   // Backward: d/dmean = 2 err / var / n; d/dlv = (1 - err^2 / var) / n, through both softplus
   // bounds (d softplus(x)/dx = sigmoid(x)).
   const auto d_mean = err * inv_var * (2.0 / n);
