@@ -21,6 +21,7 @@
 #include "ndrl/dynamics/gaussian_ensemble.hpp"
 #include "ndrl/nn/init.hpp"
 #include "ndrl/train/ensemble_fit.hpp"
+#include "ndrl/train/fused_adam.hpp"
 #include "roofline.hpp"
 
 namespace {
@@ -131,20 +132,31 @@ void BM_TrainStep(benchmark::State& state) {
       trainer.optimizer().zero_grad();
       loss.backward();
     }
-    trainer.optimizer().step();
+    // As EnsembleTrainer::fit steps: the one-pass Adam on the hand-written path.
+    if (manual)
+      ndrl::train::fused_adam_step(trainer.optimizer());
+    else
+      trainer.optimizer().step();
   }
   const double flops = 2.0 * kMembers * batch * (3.0 * macs_per_row() - kWidths[0] * kWidths[1]);
   report(state, flops, static_cast<double>(kMembers * batch), onednn_roofline(batch, 0, true));
 }
 
 // The Adam step of a training step alone (gradients set once): its share of BM_TrainStep.
+// arg: 1 = the one-pass fused_adam_step (manual gradients' path), 0 = torch::optim::Adam::step.
 void BM_AdamStep(benchmark::State& state) {
+  const bool fused = state.range(0) != 0;
   auto model = make_model(0);
   ndrl::train::EnsembleFitConfig cfg;
   ndrl::train::EnsembleTrainer trainer(model, cfg);
   auto gen = ndrl::nn::make_generator(5);
   for (auto& p : model.parameters()) p.mutable_grad() = torch::randn(p.sizes(), gen) * 1e-3;
-  for (auto _ : state) trainer.optimizer().step();
+  for (auto _ : state) {
+    if (fused)
+      ndrl::train::fused_adam_step(trainer.optimizer());
+    else
+      trainer.optimizer().step();
+  }
   std::int64_t n = 0;
   for (const auto& p : model.parameters()) n += p.numel();
   state.counters["params"] = static_cast<double>(n);
@@ -168,7 +180,7 @@ BENCHMARK(BM_SampleElite)
     ->Args({100000, 8192})
     ->Args({100000, 32768})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_AdamStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AdamStep)->ArgNames({"fused"})->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrainStep)
     ->ArgNames({"batch", "manual"})
     ->Args({128, 0})

@@ -16,9 +16,10 @@
 # 14 x 2,000,000 transitions (about 3 GB of float32 for hopper, twice that while it is resized),
 # hence mem 8G per cell.
 #
-# MBPO's ensemble takes each batch's gradient from the backward pass written out
-# (ens_fit.manual_gradients: true; GaussianEnsemble::loss_and_gradients): the same loss and
-# gradient as autograd's to float rounding, about 0.8 of its CPU time a training step at batch
+# MBPO's ensemble takes each batch's gradient from the backward pass written out and Adam's
+# update in one pass (ens_fit.manual_gradients: true; GaussianEnsemble::loss_and_gradients,
+# train::fused_adam_step): the same loss, gradient and update as autograd's and
+# torch::optim::Adam's to float rounding, about 0.75 of their CPU time a training step at batch
 # 128 (README, "Performance"), and the refits are most of MBPO's cost.
 #   ndrl sweep configs/sweeps/fig5-tier3.yaml --out results/sweeps/fig5-tier3 --jobs 2
 overrides: {epochs: 20, env.fluid_density: 1}

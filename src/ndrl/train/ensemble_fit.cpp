@@ -9,6 +9,7 @@
 
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/error.hpp"
+#include "ndrl/train/fused_adam.hpp"
 
 namespace ndrl::train {
 
@@ -107,7 +108,7 @@ EnsembleFitReport EnsembleTrainer::fit_split(const dynamics::EnsembleData& train
 
   // The loop's state for a resume: the report's counters and per-member vectors, the stopper.
   auto state = [&](int next_epoch, bool complete) {
-    FitResume::LoopState s{phase, next_epoch, complete, {}, best_weights};
+    FitResume::LoopState s{phase, next_epoch, complete, {}, best_weights, {}};
     s.set("epochs", report.epochs);
     s.set("updates", report.updates);
     s.set("last_train_loss", report.last_train_loss);
@@ -170,7 +171,10 @@ EnsembleFitReport EnsembleTrainer::fit_split(const dynamics::EnsembleData& train
         optimizer_->zero_grad();
         loss.backward();
       }
-      optimizer_->step();
+      if (manual)
+        fused_adam_step(*optimizer_);
+      else
+        optimizer_->step();
       loss_sum += value;
       ++batches;
       ++report.updates;

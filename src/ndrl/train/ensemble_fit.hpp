@@ -27,8 +27,10 @@ struct EnsembleFitConfig {
   int max_stall = 5;                    // stop once the no-improvement counter exceeds this
   int max_epochs = 0;                   // 0 = no cap (the reference)
   bool restore_best = false;            // a true restore of each member's best weights; false = reference
-  // Each batch's gradient from GaussianEnsemble::loss_and_gradients (the backward pass written
-  // out) instead of autograd: faster, equal to float rounding, not bit for bit; false = autograd.
+  // The hand-written training step: each batch's gradient from
+  // GaussianEnsemble::loss_and_gradients (the backward pass written out) instead of autograd, and
+  // Adam's update in one pass (fused_adam_step): faster, equal to float rounding, not bit for
+  // bit; false = autograd and torch::optim::Adam::step.
   // Where the model cannot (other activations, learnable bounds, frozen layers) autograd is used.
   bool manual_gradients = false;
 

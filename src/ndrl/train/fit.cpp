@@ -44,7 +44,7 @@ FitReport fit_windows(torch::nn::Module& model, torch::optim::Optimizer& optimiz
   const bool capped = config.max_updates > 0;
   static const std::vector<std::string> reasons{"max_epochs", "patience", "max_updates"};
   auto state = [&](int next_epoch, bool complete) {
-    FitResume::LoopState s{phase, next_epoch, complete, {}, best_weights};
+    FitResume::LoopState s{phase, next_epoch, complete, {}, best_weights, {}};
     const auto reason = std::find(reasons.begin(), reasons.end(), report.stop_reason) - reasons.begin();
     s.set("epochs", report.epochs);
     s.set("updates", report.updates);
