@@ -162,6 +162,29 @@ void BM_AdamStep(benchmark::State& state) {
   state.counters["params"] = static_cast<double>(n);
 }
 
+// Whole fit epochs as EnsembleTrainer::fit runs them (shuffles, batch gathers, steps, holdout,
+// elites) on `rows` random transitions at batch 128, manual gradients on or off: the per-step
+// cost of a real refit against BM_TrainStep's bare step. Random targets never improve enough to
+// stop early, so every fit runs its 3 epochs. One fit before the timing, as MBPO's refits after
+// its first.
+void BM_FitEpochs(benchmark::State& state) {
+  const auto rows = state.range(0);
+  const bool manual = state.range(1) != 0;
+  auto model = make_model(0);
+  ndrl::train::EnsembleFitConfig cfg;
+  cfg.batch = 128;
+  cfg.max_epochs = 3;
+  cfg.manual_gradients = manual;
+  ndrl::train::EnsembleTrainer trainer(model, cfg);
+  auto gen = ndrl::nn::make_generator(6);
+  const ndrl::dynamics::EnsembleData data{torch::randn({rows, kObs + kAct}, gen), torch::randn({rows, 1 + kObs}, gen)};
+  trainer.fit(data, gen);  // Adam's state and the holdout's fused primitives, as after MBPO's first refit
+  std::int64_t updates = 0;
+  for (auto _ : state) updates += trainer.fit(data, gen).updates;
+  state.counters["ms_per_update"] =
+      benchmark::Counter(static_cast<double>(updates) * 1e-3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 }  // namespace
 
 BENCHMARK(BM_PredictAll)
@@ -179,6 +202,12 @@ BENCHMARK(BM_SampleElite)
     ->Args({100000, 2048})
     ->Args({100000, 8192})
     ->Args({100000, 32768})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FitEpochs)
+    ->ArgNames({"rows", "manual"})
+    ->Args({5000, 1})
+    ->Args({5000, 0})
+    ->Args({50000, 1})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AdamStep)->ArgNames({"fused"})->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrainStep)

@@ -203,7 +203,7 @@ struct EnsFit {
   nn::Checkpoint owner;
   at::Generator gen = nn::make_generator(51);
   MetricsLog metrics;
-  explicit EnsFit(bool restore_best) {
+  EnsFit(bool restore_best, bool manual) {
     auto init = nn::make_generator(50);
     dynamics::EnsembleConfig c;
     c.hidden = {16, 16};
@@ -213,6 +213,7 @@ struct EnsFit {
     f.batch = 32;
     f.max_epochs = 12;
     f.restore_best = restore_best;
+    f.manual_gradients = manual;  // the hand-written backward and the one-pass Adam
     trainer = std::make_unique<EnsembleTrainer>(*model, f);
     owner.add("ens", *model);
     owner.add("opt", trainer->optimizer());
@@ -228,18 +229,20 @@ dynamics::EnsembleData toy(int n) {
 
 TEST(FitResume, AnEnsembleFitContinuedFromASaveEqualsTheUninterruptedFit) {
   const auto data = toy(400);
-  for (bool restore_best : {false, true}) {
-    EnsFit whole(restore_best);
+  for (const auto& [restore_best, manual] : std::vector<std::pair<bool, bool>>{{false, false}, {true, false}, {false, true}}) {
+    SCOPED_TRACE(std::string("restore_best ") + (restore_best ? "1" : "0") + ", manual " + (manual ? "1" : "0"));
+    EnsFit whole(restore_best, manual);
+    if (manual) ASSERT_TRUE(whole.model->manual_gradients_supported());
     const auto expected = whole.trainer->fit(data, whole.gen, &whole.metrics, "ensemble");
     const auto file = temp_file("ens.partial");
     std::filesystem::remove(file);
     {
-      EnsFit first(restore_best);
+      EnsFit first(restore_best, manual);
       FitResume resume(file, first.owner, 0.0);
       resume.interrupt_after(3);
       EXPECT_THROW(first.trainer->fit(data, first.gen, &first.metrics, "ensemble", 0, &resume), Error);
     }
-    EnsFit second(restore_best);
+    EnsFit second(restore_best, manual);
     FitResume resume(file, second.owner, 0.0);
     const auto report = second.trainer->fit(data, second.gen, &second.metrics, "ensemble", 0, &resume);
     EXPECT_EQ(report.epochs, expected.epochs) << restore_best;
