@@ -113,10 +113,12 @@ void BM_SampleElite(benchmark::State& state) {
          onednn_roofline((per_group + 4) / 5, 0, false));
 }
 
-// args: batch per member, manual gradients (0: autograd)
+// args: batch per member, manual gradients: 0 autograd and Adam::step; 1 as EnsembleTrainer::fit
+// runs them (the hand-written backward, then the weight decay and Adam's update in one pass);
+// 2 the hand-written backward with the weight decay in it, then the one-pass Adam without.
 void BM_TrainStep(benchmark::State& state) {
   const auto batch = state.range(0);
-  const bool manual = state.range(1) != 0;
+  const auto mode = state.range(1);
   auto model = make_model(0);
   ndrl::train::EnsembleFitConfig cfg;
   cfg.batch = static_cast<int>(batch);
@@ -124,19 +126,23 @@ void BM_TrainStep(benchmark::State& state) {
   auto gen = ndrl::nn::make_generator(4);
   const auto x = torch::randn({kMembers, batch, kObs + kAct}, gen);
   const auto y = torch::randn({kMembers, batch, 1 + kObs}, gen);
+  std::vector<ndrl::train::ParamDecay> decay;
+  for (const auto& [w, wd] : model.weight_decay_terms()) decay.push_back({w, wd});
   for (auto _ : state) {
-    if (manual) {
+    // As EnsembleTrainer::fit steps: on the hand-written path the weight decay and Adam's update
+    // in one pass.
+    if (mode == 1) {
+      model.loss_and_gradients(x, y, /*weight_decay_left_out=*/true);
+      ndrl::train::fused_adam_step(trainer.optimizer(), decay);
+    } else if (mode == 2) {
       model.loss_and_gradients(x, y);
+      ndrl::train::fused_adam_step(trainer.optimizer());
     } else {
       auto loss = model.training_loss(x, y);
       trainer.optimizer().zero_grad();
       loss.backward();
-    }
-    // As EnsembleTrainer::fit steps: the one-pass Adam on the hand-written path.
-    if (manual)
-      ndrl::train::fused_adam_step(trainer.optimizer());
-    else
       trainer.optimizer().step();
+    }
   }
   const double flops = 2.0 * kMembers * batch * (3.0 * macs_per_row() - kWidths[0] * kWidths[1]);
   report(state, flops, static_cast<double>(kMembers * batch), onednn_roofline(batch, 0, true));
@@ -214,6 +220,7 @@ BENCHMARK(BM_TrainStep)
     ->ArgNames({"batch", "manual"})
     ->Args({128, 0})
     ->Args({128, 1})
+    ->Args({128, 2})
     ->Args({256, 0})
     ->Args({256, 1})
     ->Unit(benchmark::kMillisecond);

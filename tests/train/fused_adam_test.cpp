@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "ndrl/core/error.hpp"
 #include "ndrl/nn/init.hpp"
 #include "ndrl/train/fused_adam.hpp"
 
@@ -76,6 +77,44 @@ void matches_adam(double weight_decay) {
 
 TEST(FusedAdam, MatchesTorchAdam) { matches_adam(0.0); }
 TEST(FusedAdam, MatchesTorchAdamWithWeightDecay) { matches_adam(0.05); }
+
+TEST(FusedAdam, ParamDecayIsAdamOnTheDecayedGradient) {
+  // Parameters 1 and 4 with their own penalties wd/2 ||p||^2: the same update as Adam::step
+  // after grad += wd p, the others untouched by it; the returned sums are ||p||^2 before each
+  // step. Checked on the kernel (AVX-512) and on Adam::step (amsgrad has no kernel).
+  for (const bool amsgrad : {false, true}) {
+    SCOPED_TRACE(amsgrad ? "amsgrad: Adam::step" : "kernel");
+    if (!amsgrad && !fused_adam_supported()) continue;
+    auto fused_params = make_params(6);
+    auto ref_params = clone_params(fused_params);
+    const auto options = torch::optim::AdamOptions(3e-3).amsgrad(amsgrad);
+    torch::optim::Adam fused(fused_params, options), reference(ref_params, options);
+    const std::vector<double> wd{0.0, 0.3, 0.0, 0.0, 0.02};
+    for (int step = 0; step < 6; ++step) {
+      set_gradients(fused_params, ref_params, step);
+      std::vector<ParamDecay> decay{{fused_params[1], wd[1]}, {fused_params[4], wd[4]}};
+      std::vector<double> expected_sq;
+      for (const auto& d : decay) expected_sq.push_back(d.param.detach().to(at::kDouble).pow(2).sum().item<double>());
+      for (std::size_t i = 0; i < ref_params.size(); ++i)
+        ref_params[i].mutable_grad() = ref_params[i].grad() + wd[i] * ref_params[i].detach();
+      const auto sum_sq = fused_adam_step(fused, decay);
+      reference.step();
+      ASSERT_EQ(sum_sq.size(), 2u);
+      for (std::size_t i = 0; i < 2; ++i) EXPECT_NEAR(sum_sq[i], expected_sq[i], 1e-9 * expected_sq[i]) << i;
+    }
+    for (std::size_t i = 0; i < fused_params.size(); ++i) expect_close(fused_params[i], ref_params[i], 0.0, 1e-6, "parameter");
+  }
+}
+
+TEST(FusedAdam, ParamDecayOfAnotherTensorIsAnError) {
+  auto params = make_params(7);
+  torch::optim::Adam opt(params, torch::optim::AdamOptions(1e-2));
+  auto stranger = torch::ones({3}).requires_grad_(true);
+  stranger.mutable_grad() = torch::ones({3});
+  for (auto& p : params) p.mutable_grad() = torch::ones_like(p);
+  EXPECT_THROW(fused_adam_step(opt, {{stranger, 0.1}}), Error);
+  EXPECT_TRUE(torch::equal(params[0], make_params(7)[0]));  // nothing stepped
+}
 
 TEST(FusedAdam, KernelFirstStepIsSignedLearningRate) {
   if (!fused_adam_supported()) GTEST_SKIP() << "no AVX-512F";

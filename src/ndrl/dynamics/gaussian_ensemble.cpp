@@ -281,7 +281,14 @@ bool GaussianEnsemble::manual_gradients_supported() const {
   return true;
 }
 
-at::Tensor GaussianEnsemble::loss_and_gradients(const at::Tensor& scaled, const at::Tensor& targets) {
+std::vector<std::pair<at::Tensor, double>> GaussianEnsemble::weight_decay_terms() const {
+  std::vector<std::pair<at::Tensor, double>> terms;
+  for (std::size_t l = 0; l < weights_.size(); ++l) terms.emplace_back(weights_[l], config_.weight_decay[l]);
+  return terms;
+}
+
+at::Tensor GaussianEnsemble::loss_and_gradients(const at::Tensor& scaled, const at::Tensor& targets,
+                                                bool weight_decay_left_out) {
   if (!manual_gradients_supported())
     throw Error(ExitCode::failure, "ensemble: manual gradients need SiLU layers, frozen bounds and all layers trained");
   torch::NoGradGuard no_grad;
@@ -310,7 +317,8 @@ at::Tensor GaussianEnsemble::loss_and_gradients(const at::Tensor& scaled, const 
   const auto err = mean - targets;
   const auto weighted_sq = err * err * inv_var;
   const double n = static_cast<double>(mean.size(1) * d);  // the per-member mean's count
-  auto loss = (weighted_sq.mean({1, 2}) + lv.mean({1, 2})).sum() + weight_decay_loss();
+  auto loss = (weighted_sq.mean({1, 2}) + lv.mean({1, 2})).sum();
+  if (!weight_decay_left_out) loss = loss + weight_decay_loss();
   // Backward: d/dmean = 2 err / var / n; d/dlv = (1 - err^2 / var) / n, through both softplus
   // bounds (d softplus(x)/dx = sigmoid(x)).
   const auto d_mean = err * inv_var * (2.0 / n);
@@ -319,7 +327,7 @@ at::Tensor GaussianEnsemble::loss_and_gradients(const at::Tensor& scaled, const 
   at::Tensor dz = torch::cat({d_mean, d_raw}, -1);  // [E, m, 2 d]
   for (std::size_t l = last + 1; l-- > 0;) {
     auto dw = torch::bmm(inputs[l].transpose(1, 2), dz);  // [E, in, out]
-    dw.add_(weights_[l], config_.weight_decay[l]);        // d/dW of wd/2 ||W||^2
+    if (!weight_decay_left_out) dw.add_(weights_[l], config_.weight_decay[l]);  // d/dW of wd/2 ||W||^2
     weights_[l].mutable_grad() = dw;
     biases_[l].mutable_grad() = dz.sum(1, /*keepdim=*/true);
     if (l == 0) break;

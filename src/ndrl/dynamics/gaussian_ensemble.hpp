@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ndrl/dynamics/transition_model.hpp"
@@ -149,10 +150,15 @@ class GaussianEnsemble : public TransitionModel {
   // products (the products and element-wise work of autograd's, without its graph). Sets every
   // parameter's .grad to its gradient and returns the loss (a scalar). For SiLU hidden layers,
   // frozen log-variance bounds and every parameter trained (manual_gradients_supported()); the
-  // gradients agree with autograd's to float rounding, not bit for bit.
-  at::Tensor loss_and_gradients(const at::Tensor& scaled, const at::Tensor& targets);
+  // gradients agree with autograd's to float rounding, not bit for bit. With
+  // `weight_decay_left_out` the weight decay is in neither the gradients nor the loss: the caller
+  // takes it in its optimizer step (weight_decay_terms(); train::fused_adam_step's ParamDecay).
+  at::Tensor loss_and_gradients(const at::Tensor& scaled, const at::Tensor& targets,
+                                bool weight_decay_left_out = false);
   bool manual_gradients_supported() const;
   at::Tensor weight_decay_loss() const;
+  // Each layer's weights with its decay coefficient: the loss term wd/2 ||W||^2 of weight_decay_loss().
+  std::vector<std::pair<at::Tensor, double>> weight_decay_terms() const;
   // Per-member MSE of the means alone, averaged over rows and all 1 + S dims, on scaled inputs
   // [N, in] and targets [N, 1 + S], in chunks of `chunk` rows, without gradients: [E] double.
   at::Tensor holdout_mse(const at::Tensor& scaled, const at::Tensor& targets, std::int64_t chunk = 8192);

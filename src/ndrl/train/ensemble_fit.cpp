@@ -148,6 +148,11 @@ EnsembleFitReport EnsembleTrainer::fit_split(const dynamics::EnsembleData& train
   }
   const auto long_opts = torch::TensorOptions().dtype(torch::kLong).device(x_train.device());
   const bool manual = config_.manual_gradients && model_.manual_gradients_supported();
+  // The hand-written step takes the weight decay in the Adam pass: its gradient added there and
+  // its value, 0.5 wd ||W||^2 on the weights before the update, from the same pass.
+  std::vector<ParamDecay> decay;
+  if (manual)
+    for (const auto& [w, wd] : model_.weight_decay_terms()) decay.push_back({w, wd});
   // Without an epoch budget the fit runs until its holdout stops improving: no total to show.
   progress::Phase bar(phase + " fit", config_.max_epochs, "epochs", progress::Share::none, first_epoch);
   for (int epoch = first_epoch; !finished && (config_.max_epochs == 0 || epoch < config_.max_epochs); ++epoch) {
@@ -162,19 +167,20 @@ EnsembleFitReport EnsembleTrainer::fit_split(const dynamics::EnsembleData& train
       const std::int64_t m = rows.size(0) / members;
       const auto x = x_train.index_select(0, rows).view({members, m, in});
       const auto y = train.targets.index_select(0, rows).view({members, m, out});
-      const auto loss = manual ? model_.loss_and_gradients(x, y) : model_.training_loss(x, y);
-      const double value = loss.item<double>();
+      const auto loss = manual ? model_.loss_and_gradients(x, y, /*weight_decay_left_out=*/true)
+                               : model_.training_loss(x, y);
+      double value = loss.item<double>();
       if (!std::isfinite(value))
         throw Error(ExitCode::failure, phase + ": ensemble loss is " + std::to_string(value) + " at epoch " +
                                            std::to_string(epoch) + ", batch " + std::to_string(batches));
-      if (!manual) {
+      if (manual) {
+        const auto sum_sq = fused_adam_step(*optimizer_, decay);
+        for (std::size_t i = 0; i < decay.size(); ++i) value += 0.5 * decay[i].weight_decay * sum_sq[i];
+      } else {
         optimizer_->zero_grad();
         loss.backward();
-      }
-      if (manual)
-        fused_adam_step(*optimizer_);
-      else
         optimizer_->step();
+      }
       loss_sum += value;
       ++batches;
       ++report.updates;
