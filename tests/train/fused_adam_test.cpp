@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -50,17 +51,30 @@ void expect_close(const at::Tensor& fused, const at::Tensor& reference, double r
   EXPECT_LE(err, tol) << what;
 }
 
+// Copies of the same parameters, one stepped by fused_adam_step and one by Adam::step, `steps`
+// times with the same gradients.
+struct SteppedPair {
+  std::vector<at::Tensor> fused_params, ref_params;
+  std::unique_ptr<torch::optim::Adam> fused, reference;
+  SteppedPair(std::uint64_t seed, const torch::optim::AdamOptions& options, int steps)
+      : fused_params(make_params(seed)), ref_params(clone_params(fused_params)) {
+    fused = std::make_unique<torch::optim::Adam>(fused_params, options);
+    reference = std::make_unique<torch::optim::Adam>(ref_params, options);
+    for (int step = 0; step < steps; ++step) {
+      set_gradients(fused_params, ref_params, step);
+      fused_adam_step(*fused);
+      reference->step();
+    }
+  }
+};
+
 void matches_adam(double weight_decay) {
   if (!fused_adam_supported()) GTEST_SKIP() << "no AVX-512F: fused_adam_step is Adam::step itself";
-  auto fused_params = make_params(1);
-  auto ref_params = clone_params(fused_params);
-  const auto options = torch::optim::AdamOptions(3e-3).weight_decay(weight_decay);
-  torch::optim::Adam fused(fused_params, options), reference(ref_params, options);
-  for (int step = 0; step < 25; ++step) {
-    set_gradients(fused_params, ref_params, step);
-    fused_adam_step(fused);
-    reference.step();
-  }
+  SteppedPair run(1, torch::optim::AdamOptions(3e-3).weight_decay(weight_decay), 25);
+  auto& fused_params = run.fused_params;
+  auto& ref_params = run.ref_params;
+  auto& fused = *run.fused;
+  auto& reference = *run.reference;
   for (std::size_t i = 0; i < fused_params.size(); ++i) {
     // 25 steps of at most lr each moved every parameter by far more than the tolerance; the two
     // agree to a few float roundings.
@@ -178,16 +192,9 @@ TEST(FusedAdam, SavedStateContinuesAsAdam) {
 
 TEST(FusedAdam, AmsgradTakesAdamStep) {
   // The kernel has no amsgrad: the step is Adam::step's, bit for bit.
-  auto a = make_params(5);
-  auto b = clone_params(a);
-  const auto options = torch::optim::AdamOptions(1e-2).amsgrad(true);
-  torch::optim::Adam fused(a, options), reference(b, options);
-  for (int step = 0; step < 3; ++step) {
-    set_gradients(a, b, step);
-    fused_adam_step(fused);
-    reference.step();
-  }
-  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(torch::equal(a[i], b[i])) << i;
+  SteppedPair run(5, torch::optim::AdamOptions(1e-2).amsgrad(true), 3);
+  for (std::size_t i = 0; i < run.fused_params.size(); ++i)
+    EXPECT_TRUE(torch::equal(run.fused_params[i], run.ref_params[i])) << i;
 }
 
 }  // namespace
