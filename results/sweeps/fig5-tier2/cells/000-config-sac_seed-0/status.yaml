@@ -1,0 +1,19 @@
+# What this run's process last said of itself; `ndrl status DIR` reads it.
+experiment: mujoco-planning
+config: /root/.local/state/ndrl/sweeps/fig5-tier2/configs/sac.yaml
+seed: 0
+state: finished
+pid: 19522
+host: vm
+started_utc: 2026-12-18T18:23:20Z
+updated_utc: 2026-12-18T18:25:27Z
+updated_unix: 1797618327
+run_unit: epoch
+run_total: 20
+run_done: 20
+run_rate_per_s: 0.063136133924758669
+run_eta_s: 0
+run_eta_estimate: false
+env_steps: 100000
+last_eval_return: 52.532361596970034
+last_eval_env_steps: 100000

@@ -1,0 +1,7 @@
+# MPC over a latent SDE on swimmer-stiff: 100 epochs of 5,000 env steps after a 1,500 + 1,000-step random warm-up;
+# SAC alpha 0.2, K = 1000, H = 10; 25 evaluation episodes every epoch (mujoco-pipeline.md).
+#   ndrl run configs/mujoco/swimmer/lsde.yaml seed=0
+experiment: mujoco-planning
+method: lsde
+env: {name: swimmer-stiff}
+seed: 0
