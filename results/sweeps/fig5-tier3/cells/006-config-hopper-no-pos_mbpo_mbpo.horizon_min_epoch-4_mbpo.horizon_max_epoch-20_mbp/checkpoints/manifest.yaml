@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 0
-state: state-0.pt
-models: models-0.pt
-model_pool: false
+epochs_done: 5
+state: state-5.pt
+models: models-5.pt
+model_pool: true
 phase: running

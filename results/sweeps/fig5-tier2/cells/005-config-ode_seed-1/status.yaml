@@ -1,0 +1,19 @@
+# What this run's process last said of itself; `ndrl status DIR` reads it.
+experiment: mujoco-planning
+config: /root/.local/state/ndrl/sweeps/fig5-tier2/configs/ode.yaml
+seed: 1
+state: finished
+pid: 27179
+host: vm
+started_utc: 2026-12-18T19:36:32Z
+updated_utc: 2026-12-18T20:06:12Z
+updated_unix: 1797624372
+run_unit: epoch
+run_total: 20
+run_done: 20
+run_rate_per_s: 0.011208150235709362
+run_eta_s: 0
+run_eta_estimate: false
+env_steps: 100000
+last_eval_return: 52.604389106479488
+last_eval_env_steps: 100000
