@@ -6,19 +6,21 @@ state: running
 pid: 28451
 host: vm
 started_utc: 2026-12-18T20:06:13Z
-updated_utc: 2026-12-18T20:09:01Z
-updated_unix: 1797624541
+updated_utc: 2026-12-18T20:45:11Z
+updated_unix: 1797626711
 run_unit: epoch
 run_total: 20
-run_done: 0.25040000000000001
-run_rate_per_s: 0.0014954518563526408
-run_eta_s: 13206.443200497702
-run_eta_estimate: true
-phase: epoch 1/20 env steps
-phase_done: 1252
+run_done: 6.8129999999999997
+run_rate_per_s: 0.0029373834445165594
+run_eta_s: 4489.3696206456098
+run_eta_estimate: false
+phase: epoch 7/20 env steps
+phase_done: 4065
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 1/20 env steps: 1252/5000 steps (25%), 20.8 steps/s, elapsed 1m 00s, ETA 3m 00s; run: epoch 1/20, ETA 3h 40m (estimate until one epoch has finished)"
-phase_rate_per_s: 20.820492708121513
-phase_eta_s: 180.01495221762963
-env_steps: 1000
+phase_line: "epoch 7/20 env steps: 4065/5000 steps (81%), 14.0 steps/s, elapsed 4m 51s, ETA 1m 07s; run: epoch 7/20, ETA 1h 14m"
+phase_rate_per_s: 13.972643871525579
+phase_eta_s: 66.916469681547369
+env_steps: 34000
+last_eval_return: 45.265289245660618
+last_eval_env_steps: 30000

@@ -6,21 +6,20 @@ state: running
 pid: 25463
 host: vm
 started_utc: 2026-12-18T19:05:32Z
-updated_utc: 2026-12-18T20:09:30Z
-updated_unix: 1797624570
+updated_utc: 2026-12-18T20:45:12Z
+updated_unix: 1797626712
 run_unit: epoch
 run_total: 20
-run_done: 5.8499999999999996
-run_rate_per_s: 0.0014099838441801722
-run_eta_s: 10035.57598082086
+run_done: 7.4500000000000002
+run_rate_per_s: 0.0011556479663567358
+run_eta_s: 10859.708462573415
 run_eta_estimate: false
-phase: epoch 6/20 env steps
-phase_done: 4250
-phase_total: 5000
-phase_unit: steps
-phase_line: "epoch 6/20 env steps: 4250/5000 steps (85%), 4.95 steps/s, elapsed 14m 19s, ETA 2m 32s; run: epoch 6/20, ETA 2h 47m"
-phase_rate_per_s: 4.9485655876771411
-phase_eta_s: 151.55907034305881
-env_steps: 28765
-last_eval_return: 712.56070397147153
-last_eval_env_steps: 25000
+phase: ensemble fit
+phase_done: 0
+phase_total: 0
+phase_unit: epochs
+phase_line: "ensemble fit: 0 epochs (until it stops improving), rate ?, elapsed 0s; run: epoch 8/20, ETA 3h 01m"
+phase_rate_per_s: 0
+env_steps: 36823
+last_eval_return: 1311.7145637088686
+last_eval_env_steps: 35000

@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 0
-state: state-0.pt
-models: models-0.pt
+epochs_done: 6
+state: state-6.pt
+models: models-6.pt
 model_pool: false
 phase: running

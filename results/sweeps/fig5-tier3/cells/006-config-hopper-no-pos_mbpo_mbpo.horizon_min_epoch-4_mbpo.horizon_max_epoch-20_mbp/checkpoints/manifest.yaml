@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 5
-state: state-5.pt
-models: models-5.pt
+epochs_done: 7
+state: state-7.pt
+models: models-7.pt
 model_pool: true
 phase: running
