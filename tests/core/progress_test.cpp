@@ -7,6 +7,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -186,6 +187,62 @@ TEST_F(RunEtaTest, OnceASecondUnitHasFinishedTheFirstOneIsLeftOut) {
   unit_done(4);  // 3 epochs in 60 s since the first one: 6 to go at 20 s each
   EXPECT_EQ(run_eta_text(), "run: epoch 5/10, ETA 2m 00s");
   end_run(dir, false);
+}
+
+// Each unit longer than the last by 10 s (an MBPO epoch refits on a growing pool): once 4 of
+// them after the first have finished, the ETA sums the line through them instead of the mean.
+TEST_F(RunEtaTest, GrowingUnitsFollowTheirTrend) {
+  std::ofstream(dir / "config.yaml") << "experiment: x\n";  // a run directory, for read_run_report
+  begin_run(dir, "experiment: x\n");
+  plan_run("epoch", 10, 0);
+  t += 100;
+  unit_done(1);  // the first epoch, left out
+  for (int done = 2; done <= 4; ++done) {
+    t += 10.0 * done;  // epoch index done - 1 takes 10 + 10 (done - 1) s: 20, 30, 40
+    unit_done(done);
+  }
+  EXPECT_EQ(run_eta_text(), "run: epoch 5/10, ETA 3m 00s") << "3 points: the mean, 30 s, for 6 epochs";
+  t += 50;
+  unit_done(5);  // epoch index 4: 50 s; epochs 5-9 on the line 10 + 10 i: 60 + 70 + 80 + 90 + 100
+  EXPECT_EQ(run_eta_text(), "run: epoch 6/10, ETA 6m 40s (epochs growing by 10s each)");
+  EXPECT_DOUBLE_EQ(status()["run_eta_s"].as<double>(), 400.0);
+  EXPECT_DOUBLE_EQ(status()["run_unit_growth_s"].as<double>(), 10.0);
+  EXPECT_DOUBLE_EQ(read_run_report(dir).run_unit_growth_s.value_or(0.0), 10.0) << "what `ndrl status` reads";
+  end_run(dir, false);
+}
+
+TEST(UnitTrend, ALineItsNoiseAndTheirWeights) {
+  const auto exact = unit_trend({{1, 15}, {2, 20}, {3, 25}, {4, 30}, {5, 35}});
+  EXPECT_NEAR(exact.intercept, 10.0, 1e-12);
+  EXPECT_NEAR(exact.slope, 5.0, 1e-12);
+  EXPECT_NEAR(exact.slope_se, 0.0, 1e-12);
+  EXPECT_TRUE(exact.growing);
+  EXPECT_FALSE(unit_trend({{1, 15}, {2, 20}, {3, 25}}).growing) << "3 points are too few";
+  // Flat with noise: slope -0.1 by hand (sum of (x - 3)(y - 20.4) = -1 over sum (x - 3)^2 = 10)
+  const auto flat = unit_trend({{1, 20}, {2, 22}, {3, 19}, {4, 21}, {5, 20}});
+  EXPECT_NEAR(flat.slope, -0.1, 1e-12);
+  EXPECT_FALSE(flat.growing);
+  // Rising, but not beyond noise: slope 3.8 by hand (sum (x - 2.5)(y - 30) = 19 over 5), its
+  // standard error sqrt(289.8 / 2 / 5) = 5.38 from the residuals -4.3, 11.9, -10.9 and 3.3
+  const auto noisy = unit_trend({{1, 20}, {2, 40}, {3, 21}, {4, 39}});
+  EXPECT_NEAR(noisy.slope, 3.8, 1e-12);
+  EXPECT_NEAR(noisy.slope_se, std::sqrt(289.8 / 2 / 5), 1e-9);
+  EXPECT_FALSE(noisy.growing);
+  // Units 2 and 3 finished together in 35 s: one point at 2.5 of 17.5 s a unit, weight 2, on
+  // the line 5 + 5 i like the others
+  const auto jump = unit_trend({{1, 10}, {2.5, 17.5, 2}, {4, 25}, {5, 30}});
+  EXPECT_NEAR(jump.slope, 5.0, 1e-12);
+  EXPECT_NEAR(jump.intercept, 5.0, 1e-12);
+}
+
+TEST(UnitTrend, SecondsLeftOnTheLine) {
+  UnitTrend line;
+  line.intercept = 10;
+  line.slope = 5;
+  EXPECT_DOUBLE_EQ(trend_seconds_left(line, 3, 0.5, 5), 0.5 * 25 + 30);
+  EXPECT_DOUBLE_EQ(trend_seconds_left(line, 5, 0.0, 5), 0.0);
+  line.intercept = -10;  // units 0-2 would take -10, -5 and 0 s: none counts below 0
+  EXPECT_DOUBLE_EQ(trend_seconds_left(line, 0, 0.0, 4), 5.0);
 }
 
 TEST_F(RunEtaTest, StagesCountTheOnesDoneBefore) {

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <mutex>
+#include <vector>
 
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/files.hpp"
@@ -26,6 +27,49 @@ Estimate estimate(double advanced, double remaining, double elapsed_s) {
   e.rate = advanced / elapsed_s;
   e.eta_s = std::max(0.0, remaining) / e.rate;
   return e;
+}
+
+UnitTrend unit_trend(const std::vector<UnitPoint>& points) {
+  UnitTrend t;
+  double w = 0.0, wx = 0.0, wy = 0.0;
+  for (const auto& p : points) {
+    w += p.weight;
+    wx += p.weight * p.index;
+    wy += p.weight * p.seconds;
+  }
+  if (points.empty() || w <= 0.0) return t;
+  const double mx = wx / w, my = wy / w;
+  double sxx = 0.0, sxy = 0.0;
+  for (const auto& p : points) {
+    sxx += p.weight * (p.index - mx) * (p.index - mx);
+    sxy += p.weight * (p.index - mx) * (p.seconds - my);
+  }
+  if (sxx <= 0.0) {
+    t.intercept = my;
+    return t;
+  }
+  t.slope = sxy / sxx;
+  t.intercept = my - t.slope * mx;
+  const auto n = points.size();
+  if (n < 3) return t;
+  double rss = 0.0;
+  for (const auto& p : points) {
+    const double r = p.seconds - (t.intercept + t.slope * p.index);
+    rss += p.weight * r * r;
+  }
+  // A point of m units is their mean, with 1/m of one unit's variance: weight m, and the
+  // per-unit residual variance rss / (n - 2).
+  t.slope_se = std::sqrt(rss / static_cast<double>(n - 2) / sxx);
+  t.growing = n >= 4 && t.slope > 0.0 && t.slope > 2.0 * t.slope_se;
+  return t;
+}
+
+double trend_seconds_left(const UnitTrend& trend, int current, double fraction, int total) {
+  auto cost = [&](int unit) { return std::max(0.0, trend.intercept + trend.slope * unit); };
+  if (current >= total) return 0.0;
+  double left = (1.0 - std::clamp(fraction, 0.0, 1.0)) * cost(current);
+  for (int u = current + 1; u < total; ++u) left += cost(u);
+  return left;
 }
 
 std::string format_duration(double seconds) {
@@ -66,6 +110,10 @@ struct RunTrack {
   int first_done = -1;
   double first_done_s = 0.0;
   bool unit_finished_here() const { return first_done >= 0; }
+  // The units finished here after the first one, for the trend (unit_trend), and when the last
+  // of them finished.
+  std::vector<UnitPoint> later_units;
+  double last_done_s = 0.0;
   std::vector<std::pair<std::string, double>> fields;
   double last_write_s = -1e300;
 };
@@ -129,6 +177,7 @@ struct RunEta {
   double done_now = 0.0;  // units, with the sharing phase's fraction of the current one
   Estimate e;
   bool estimate = true;
+  std::optional<double> growth_s;  // seconds more per unit, where the ETA follows the trend
 };
 
 std::optional<RunEta> run_eta(const State& s, double now) {
@@ -146,6 +195,11 @@ std::optional<RunEta> run_eta(const State& s, double now) {
     eta.e = estimate(eta.done_now - r.first_done, r.total - eta.done_now, now - r.first_done_s);
   else
     eta.e = estimate(eta.done_now - r.done_at_start, r.total - eta.done_now, now - r.plan_s);
+  const UnitTrend trend = unit_trend(r.later_units);
+  if (trend.growing && eta.e.eta_s) {
+    eta.e.eta_s = trend_seconds_left(trend, r.done, fraction, r.total);
+    eta.growth_s = trend.slope;
+  }
   if (eta.done_now >= r.total) eta.e.eta_s = 0.0;
   eta.estimate = !r.unit_finished_here();
   return eta;
@@ -159,6 +213,9 @@ std::string run_eta_text(const State& s, double now, bool brief = false) {
   std::string text = fmt::format("run: {} {}/{}, ETA {}", r.unit, std::min(r.done + 1, r.total), r.total,
                                  eta->e.eta_s ? format_duration(*eta->e.eta_s) : "?");
   if (eta->estimate) text += brief ? " (estimate)" : " (estimate until one " + r.unit + " has finished)";
+  if (eta->growth_s && !brief)
+    text += fmt::format(" ({}s growing by {} each)", r.unit,
+                        *eta->growth_s < 10.0 ? fmt::format("{:.1f}s", *eta->growth_s) : format_duration(*eta->growth_s));
   return text;
 }
 
@@ -187,6 +244,7 @@ void write_status(State& s, double now, const std::string& state_name) {
     put("run_rate_per_s", eta->e.rate);
     if (eta->e.eta_s) put("run_eta_s", *eta->e.eta_s);
     put("run_eta_estimate", eta->estimate);
+    if (eta->growth_s) put("run_unit_growth_s", *eta->growth_s);
   }
   if (!s.phases.empty()) {
     const Phase& p = *s.phases.back();
@@ -300,6 +358,7 @@ void plan_run(const std::string& unit, int total, int done) {
   r.done = r.done_at_start = std::min(done, total);
   r.planned = true;
   r.first_done = -1;
+  r.later_units.clear();
   r.plan_s = now_s();
   write_status(s, r.plan_s, "running");
 }
@@ -309,12 +368,19 @@ void unit_done(int done) {
   std::lock_guard lock(s.mutex);
   if (s.runs.empty() || !s.runs.back().planned) return;
   RunTrack& r = s.runs.back();
+  const int before = r.done;
+  const double now = now_s();
   r.done = std::min(done, r.total);
   if (r.done > r.done_at_start && !r.unit_finished_here()) {
     r.first_done = r.done;
-    r.first_done_s = now_s();
+    r.first_done_s = r.last_done_s = now;
+  } else if (r.unit_finished_here() && r.done > before) {
+    // units before .. done-1 (0-based) finished since the last one: one point at their mean index
+    const int m = r.done - before;
+    r.later_units.push_back({before + (m - 1) / 2.0, (now - r.last_done_s) / m, static_cast<double>(m)});
+    r.last_done_s = now;
   }
-  write_status(s, now_s(), "running");
+  write_status(s, now, "running");
 }
 
 void set_field(const std::string& key, double value) {

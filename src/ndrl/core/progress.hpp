@@ -7,7 +7,8 @@
 //   for (...) steps.update(done);
 // A run (one RunDir) says how long it is in units (epochs, stages) with plan_run() and
 // unit_done(); its ETA is measured in this process, and is an estimate until one unit has
-// finished here (before that it extrapolates from the phase that shares its unit).
+// finished here (before that it extrapolates from the phase that shares its unit). Where the
+// units after the first grow longer beyond noise, it follows their trend (unit_trend).
 #pragma once
 
 #include <filesystem>
@@ -26,6 +27,23 @@ struct Estimate {
 };
 // `advanced` units in `elapsed_s` seconds, `remaining` to go.
 Estimate estimate(double advanced, double remaining, double elapsed_s);
+// Units whose cost grows as the run goes on (an MBPO epoch refits its ensemble on a pool that
+// grows with every epoch): each finished unit's index (0-based) and seconds, and how many units
+// the point stands for (a jump of several units at once is one point at their mean index, each
+// unit taking its share of the time). A weighted least-squares line through them, seconds =
+// intercept + slope * index; `growing` when at least 4 points carry a slope above 2 standard
+// errors, and only then does the run's ETA follow the line instead of the mean rate.
+struct UnitPoint {
+  double index = 0.0, seconds = 0.0, weight = 1.0;
+};
+struct UnitTrend {
+  double intercept = 0.0, slope = 0.0, slope_se = 0.0;
+  bool growing = false;
+};
+UnitTrend unit_trend(const std::vector<UnitPoint>& points);
+// Seconds left on the line: the rest of unit `current` (0-based; `fraction` of it done) and every
+// unit after it up to `total`, each at least 0 s.
+double trend_seconds_left(const UnitTrend& trend, int current, double fraction, int total);
 // 42s, 3m 05s, 2h 14m, 3d 02h.
 std::string format_duration(double seconds);
 // 0.0123/s as "0.0123", 14.2, 1,234: three significant figures at least, no exponent.

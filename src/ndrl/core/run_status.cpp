@@ -140,6 +140,7 @@ RunReport read_run_report(const fs::path& dir) {
     r.run_total = number(s, "run_total").value_or(0);
     r.run_eta_s = number(s, "run_eta_s");
     r.run_eta_estimate = text(s, "run_eta_estimate") != "false";
+    r.run_unit_growth_s = number(s, "run_unit_growth_s");
     r.env_steps = number(s, "env_steps");
     r.last_eval_return = number(s, "last_eval_return");
     r.last_eval_env_steps = number(s, "last_eval_env_steps");
@@ -233,7 +234,10 @@ int print_run_status(const fs::path& dir) {
     if (const auto p = r.phase_eta_at(now)) eta = "phase " + progress::format_duration(*p);
     if (const auto run = r.run_eta_at(now))
       eta += (eta.empty() ? "" : ", ") + std::string("run ") + progress::format_duration(*run) +
-             (r.run_eta_estimate ? " (an estimate until one " + r.run_unit + " has finished)" : "");
+             (r.run_eta_estimate ? " (an estimate until one " + r.run_unit + " has finished)" : "") +
+             (r.run_unit_growth_s ? " (" + r.run_unit + "s growing by " + progress::format_duration(*r.run_unit_growth_s) +
+                                        " each)"
+                                  : "");
     std::printf("ETA         %s; as of %s ago\n", eta.empty() ? "not known yet" : eta.c_str(),
                 progress::format_duration(static_cast<double>(now - r.updated_unix)).c_str());
   } else if (r.state == RunState::finished) {

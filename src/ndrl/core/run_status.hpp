@@ -28,6 +28,7 @@ struct RunReport {
   double run_done = 0, run_total = 0;
   std::optional<double> run_eta_s;
   bool run_eta_estimate = true;
+  std::optional<double> run_unit_growth_s;  // where the run ETA follows units growing longer
   std::optional<double> env_steps, last_eval_return, last_eval_env_steps;
 
   // The ETAs as of `now`: the recorded one less the time since it was recorded (running only).
