@@ -6,20 +6,20 @@ state: running
 pid: 25463
 host: vm
 started_utc: 2026-12-18T19:05:32Z
-updated_utc: 2026-12-18T20:45:12Z
-updated_unix: 1797626712
+updated_utc: 2026-12-18T20:46:59Z
+updated_unix: 1797626819
 run_unit: epoch
 run_total: 20
-run_done: 7.4500000000000002
-run_rate_per_s: 0.0011556479663567358
-run_eta_s: 10859.708462573415
+run_done: 7.5
+run_rate_per_s: 0.0011426003159313626
+run_eta_s: 10939.958466413456
 run_eta_estimate: false
 phase: ensemble fit
-phase_done: 0
+phase_done: 19
 phase_total: 0
 phase_unit: epochs
-phase_line: "ensemble fit: 0 epochs (until it stops improving), rate ?, elapsed 0s; run: epoch 8/20, ETA 3h 01m"
-phase_rate_per_s: 0
-env_steps: 36823
+phase_line: "ensemble fit: 19 epochs (until it stops improving), 0.584 epochs/s, elapsed 33s; run: epoch 8/20, ETA 3h 02m"
+phase_rate_per_s: 0.5839405473075987
+env_steps: 37393
 last_eval_return: 1311.7145637088686
 last_eval_env_steps: 35000
