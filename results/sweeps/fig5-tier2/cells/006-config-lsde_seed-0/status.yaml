@@ -6,21 +6,21 @@ state: running
 pid: 28451
 host: vm
 started_utc: 2026-12-18T20:06:13Z
-updated_utc: 2026-12-18T20:47:03Z
-updated_unix: 1797626823
+updated_utc: 2026-12-18T21:05:39Z
+updated_unix: 1797627939
 run_unit: epoch
 run_total: 20
-run_done: 7.0717999999999996
-run_rate_per_s: 0.002903966090840638
-run_eta_s: 4451.911487801689
+run_done: 11.681799999999999
+run_rate_per_s: 0.0033308126816590376
+run_eta_s: 2497.3484836910147
 run_eta_estimate: false
-phase: epoch 8/20 env steps
-phase_done: 359
+phase: epoch 12/20 env steps
+phase_done: 3409
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 8/20 env steps: 359/5000 steps (7%), 17.9 steps/s, elapsed 20s, ETA 4m 20s; run: epoch 8/20, ETA 1h 14m"
-phase_rate_per_s: 17.852799972623107
-phase_eta_s: 259.95922248145251
-env_steps: 35000
-last_eval_return: 47.446521903670074
-last_eval_env_steps: 35000
+phase_line: "epoch 12/20 env steps: 3409/5000 steps (68%), 22.7 steps/s, elapsed 2m 30s, ETA 1m 10s; run: epoch 12/20, ETA 41m 37s"
+phase_rate_per_s: 22.703107932932586
+phase_eta_s: 70.078511043509309
+env_steps: 58000
+last_eval_return: 51.743419961155588
+last_eval_env_steps: 55000

@@ -6,20 +6,20 @@ state: running
 pid: 25463
 host: vm
 started_utc: 2026-12-18T19:05:32Z
-updated_utc: 2026-12-18T20:46:59Z
-updated_unix: 1797626819
+updated_utc: 2026-12-18T21:05:43Z
+updated_unix: 1797627943
 run_unit: epoch
 run_total: 20
-run_done: 7.5
-run_rate_per_s: 0.0011426003159313626
-run_eta_s: 10939.958466413456
+run_done: 8.6500000000000004
+run_rate_per_s: 0.0011229247816101628
+run_eta_s: 10107.533635267382
 run_eta_estimate: false
 phase: ensemble fit
-phase_done: 19
+phase_done: 12
 phase_total: 0
 phase_unit: epochs
-phase_line: "ensemble fit: 19 epochs (until it stops improving), 0.584 epochs/s, elapsed 33s; run: epoch 8/20, ETA 3h 02m"
-phase_rate_per_s: 0.5839405473075987
-env_steps: 37393
-last_eval_return: 1311.7145637088686
-last_eval_env_steps: 35000
+phase_line: "ensemble fit: 12 epochs (until it stops improving), 0.508 epochs/s, elapsed 24s; run: epoch 9/20, ETA 2h 48m"
+phase_rate_per_s: 0.50794834673432154
+env_steps: 43121
+last_eval_return: 41.670742880914474
+last_eval_env_steps: 40000

@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 7
-state: state-7.pt
-models: models-7.pt
+epochs_done: 11
+state: state-11.pt
+models: models-11.pt
 model_pool: false
 phase: running

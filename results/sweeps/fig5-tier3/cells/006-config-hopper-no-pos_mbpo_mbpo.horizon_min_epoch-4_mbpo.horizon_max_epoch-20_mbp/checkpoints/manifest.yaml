@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 7
-state: state-7.pt
-models: models-7.pt
+epochs_done: 8
+state: state-8.pt
+models: models-8.pt
 model_pool: true
 phase: running
