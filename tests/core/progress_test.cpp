@@ -54,6 +54,10 @@ TEST(ProgressArithmetic, Durations) {
   EXPECT_EQ(format_duration(2 * 3600 + 14 * 60 + 59), "2h 14m");
   EXPECT_EQ(format_duration(3 * 86400 + 2 * 3600), "3d 02h");
   EXPECT_EQ(format_duration(-1), "?");
+  // A growing unit's increment: one decimal where whole seconds would print "0s".
+  EXPECT_EQ(growth_text("epoch", 0.34), "(epochs growing by 0.3s each)");
+  EXPECT_EQ(growth_text("epoch", 9.96), "(epochs growing by 10.0s each)");
+  EXPECT_EQ(growth_text("epoch", 185), "(epochs growing by 3m 05s each)");
   EXPECT_EQ(format_rate(14.24), "14.2");
   EXPECT_EQ(format_rate(2.5), "2.50");
   EXPECT_EQ(format_rate(0.0123), "0.0123");

@@ -72,6 +72,13 @@ double trend_seconds_left(const UnitTrend& trend, int current, double fraction, 
   return left;
 }
 
+std::string growth_text(const std::string& unit, double seconds_per_unit) {
+  const std::string by = std::isfinite(seconds_per_unit) && seconds_per_unit < 10.0
+                             ? fmt::format("{:.1f}s", seconds_per_unit)
+                             : format_duration(seconds_per_unit);
+  return fmt::format("({}s growing by {} each)", unit, by);
+}
+
 std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const auto s = static_cast<long long>(std::llround(seconds));
@@ -214,8 +221,7 @@ std::string run_eta_text(const State& s, double now, bool brief = false) {
                                  eta->e.eta_s ? format_duration(*eta->e.eta_s) : "?");
   if (eta->estimate) text += brief ? " (estimate)" : " (estimate until one " + r.unit + " has finished)";
   if (eta->growth_s && !brief)
-    text += fmt::format(" ({}s growing by {} each)", r.unit,
-                        *eta->growth_s < 10.0 ? fmt::format("{:.1f}s", *eta->growth_s) : format_duration(*eta->growth_s));
+    text += " " + growth_text(r.unit, *eta->growth_s);
   return text;
 }
 

@@ -46,6 +46,9 @@ UnitTrend unit_trend(const std::vector<UnitPoint>& points);
 double trend_seconds_left(const UnitTrend& trend, int current, double fraction, int total);
 // 42s, 3m 05s, 2h 14m, 3d 02h.
 std::string format_duration(double seconds);
+// How much longer each unit of a growing run takes, as the console line and `ndrl status` both
+// print it: "(epochs growing by 0.3s each)", one decimal below 10 s, else format_duration.
+std::string growth_text(const std::string& unit, double seconds_per_unit);
 // 0.0123/s as "0.0123", 14.2, 1,234: three significant figures at least, no exponent.
 std::string format_rate(double per_second);
 

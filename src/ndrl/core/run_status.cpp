@@ -235,9 +235,7 @@ int print_run_status(const fs::path& dir) {
     if (const auto run = r.run_eta_at(now))
       eta += (eta.empty() ? "" : ", ") + std::string("run ") + progress::format_duration(*run) +
              (r.run_eta_estimate ? " (an estimate until one " + r.run_unit + " has finished)" : "") +
-             (r.run_unit_growth_s ? " (" + r.run_unit + "s growing by " + progress::format_duration(*r.run_unit_growth_s) +
-                                        " each)"
-                                  : "");
+             (r.run_unit_growth_s ? " " + progress::growth_text(r.run_unit, *r.run_unit_growth_s) : "");
     std::printf("ETA         %s; as of %s ago\n", eta.empty() ? "not known yet" : eta.c_str(),
                 progress::format_duration(static_cast<double>(now - r.updated_unix)).c_str());
   } else if (r.state == RunState::finished) {
