@@ -74,6 +74,34 @@ TEST_F(Fused, EveryActivationAndShapeMatchesTheLayersWrittenOut) {
     }
 }
 
+// A rollout's batch shrinks every step and a holdout set ends in a new remainder every refit: each
+// batch size has its plan, but all of them share one workspace, as large as the largest batch's,
+// and a plan run after a larger or smaller one still computes its own rows (five hidden layers of
+// different widths: the two alternating regions hold every depth).
+TEST_F(Fused, ManyBatchSizesShareOneWorkspace) {
+  const auto layers = random_layers({9, 64, 200, 48, 200, 32, 5}, Activation::silu, Activation::none, 21);
+  FusedMlp largest_alone;
+  const auto x_max = at::normal(0.0, 1.0, {1000, 9}, make_generator(22));
+  largest_alone.forward(layers, x_max);
+  const std::int64_t one_set = largest_alone.workspace_bytes();
+  EXPECT_GE(one_set, 2 * 1000 * 200 * 4) << "two hidden regions of the widest layer at 1000 rows";
+  EXPECT_LT(one_set, 2 * 1000 * 200 * 4 + (1 << 20));
+
+  FusedMlp fused;
+  std::uint64_t seed = 100;
+  for (std::int64_t m = 1000; m > 960; --m) {  // 40 sizes, past the 32 plans kept
+    const auto x = at::normal(0.0, 1.0, {m, 9}, make_generator(++seed));
+    EXPECT_LT(relative_error(fused.forward(layers, x), reference(layers, x)), 2e-5) << "batch " << m;
+  }
+  EXPECT_EQ(fused.plans_built(), 40);
+  EXPECT_EQ(fused.workspace_bytes(), one_set);
+  for (const std::int64_t m : {7, 1000, 7, 500}) {
+    const auto x = at::normal(0.0, 1.0, {m, 9}, make_generator(++seed));
+    EXPECT_LT(relative_error(fused.forward(layers, x), reference(layers, x)), 2e-5) << "batch " << m;
+  }
+  EXPECT_EQ(fused.workspace_bytes(), one_set);
+}
+
 TEST_F(Fused, WeightsStoredInByOutGiveTheSameLayers) {
   const auto layers = random_layers({6, 30, 30, 5}, Activation::silu, Activation::none, 12);
   std::vector<DenseLayer> transposed;

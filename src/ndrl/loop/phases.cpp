@@ -1,5 +1,6 @@
 #include "ndrl/loop/phases.hpp"
 
+#include <malloc.h>
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -196,6 +197,10 @@ double refit_and_roll_out(RunState& s, int horizon, EpochStreams& streams) {
   s.metrics.add(at, "mbpo", "ensemble_holdout_mse",
                 fit.holdout_mse.empty() ? 0.0 : *std::min_element(fit.holdout_mse.begin(), fit.holdout_mse.end()));
   s.metrics.add(at, "mbpo", "rollout_transitions", static_cast<double>(rollout.transitions));
+  // Each refit and rollout leaves the heap holding freed blocks of sizes the next one may not
+  // reuse (the fit's copies of a pool that grows by 250 rows each time, the rollout's shrinking
+  // batches): hand them back, or the process keeps them all. Changes no number.
+  ::malloc_trim(0);
   return fit_s;
 }
 

@@ -5,7 +5,9 @@
 #include <c10/core/InferenceMode.h>
 #include <dnnl.hpp>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <map>
@@ -91,17 +93,37 @@ struct LayerPlan {
   dnnl::reorder pack;         // user_weights -> weights
   dnnl::memory bias;     // float32 [1, out], over the packed copy's bias
   dnnl::memory src, dst; // handles set per call
-  at::Tensor out;        // intermediate output (every layer but the last)
 };
 
-// Every layer at one batch size and precision, with its buffers.
+// Every layer at one batch size and precision. Its memory (the hidden layers' outputs, the bf16
+// input, the scratchpad) is its worker slot's Workspace, laid out as [hidden A | hidden B | input |
+// scratch]: layer i writes hidden (i % 2) and reads the other, so two regions serve any depth.
 struct Plan {
   std::vector<LayerPlan> layers;
   dnnl::reorder to_bf16;  // the float32 input into `input` (bf16 only)
-  dnnl::memory input_f32, input;
-  at::Tensor input_buffer;
-  dnnl::memory scratchpad;
-  at::Tensor scratch_buffer;
+  dnnl::memory input_f32, input;  // handles set per call
+  dnnl::memory scratchpad;        // handle set per call
+  std::size_t hidden_bytes = 0, input_bytes = 0, scratch_bytes = 0;  // each a multiple of kAlign
+  std::size_t workspace_bytes() const { return 2 * hidden_bytes + input_bytes + scratch_bytes; }
+};
+
+constexpr std::size_t kAlign = 4096;
+std::size_t aligned(std::size_t bytes) { return (bytes + kAlign - 1) / kAlign * kAlign; }
+
+// One worker slot's memory for every plan of that slot, grown to the largest plan run on it and
+// kept: the plans of many batch sizes (a rollout's batch shrinks every step, a holdout set ends in
+// a new remainder every refit) then cost their primitives alone, not a set of buffers each.
+struct Workspace {
+  at::Tensor bytes;
+  char* base(std::size_t needed) {
+    if (!bytes.defined() || static_cast<std::size_t>(bytes.numel()) < needed + kAlign) {
+      const std::size_t have = bytes.defined() ? static_cast<std::size_t>(bytes.numel()) : 0;
+      bytes = at::Tensor();  // the old one goes first
+      bytes = at::empty({static_cast<std::int64_t>(std::max(needed + kAlign, have + have / 4))}, at::kByte);
+    }
+    const auto address = reinterpret_cast<std::uintptr_t>(bytes.data_ptr());
+    return reinterpret_cast<char*>((address + kAlign - 1) / kAlign * kAlign);
+  }
 };
 }  // namespace
 
@@ -114,6 +136,7 @@ struct FusedMlp::Impl {
   // Per batch size, precision, thread count and worker slot (at::get_thread_num(): each thread of
   // a parallel region has its own buffers; the packed weights are read-only once built).
   std::map<std::tuple<std::int64_t, Precision, int, int>, Plan> plans;
+  std::map<int, Workspace> workspaces;  // per worker slot; a node stays put while others are added
   std::uint64_t verified_scope = 0;
   std::int64_t packs = 0;
   std::int64_t plans_built = 0;
@@ -180,8 +203,8 @@ struct FusedMlp::Impl {
   Plan build(std::int64_t m, Precision precision) const {
     const dt act_type = precision == Precision::bf16 ? dt::bf16 : dt::f32;
     Plan plan;
-    std::size_t scratch_bytes = 0;
-    const auto opts = at::TensorOptions().dtype(precision == Precision::bf16 ? at::kBFloat16 : at::kFloat);
+    std::size_t scratch_bytes = 0, widest_hidden = 0;
+    const std::size_t element = precision == Precision::bf16 ? 2 : 4;
     for (std::size_t i = 0; i < weights.size(); ++i) {
       const std::int64_t in = in_of(i), out = out_of(i);
       const bool last = i + 1 == weights.size();
@@ -205,20 +228,20 @@ struct FusedMlp::Impl {
       layer.bias = dnnl::memory(bias_md, engine(), biases[i].data_ptr());
       layer.src = dnnl::memory(src_md, engine(), DNNL_MEMORY_NONE);
       layer.dst = dnnl::memory(dst_md, engine(), DNNL_MEMORY_NONE);
-      if (!last) layer.out = at::empty({m, out}, opts);
+      if (!last) widest_hidden = std::max(widest_hidden, static_cast<std::size_t>(out));
       scratch_bytes = std::max(scratch_bytes, pd.scratchpad_desc().get_size());
       plan.layers.push_back(std::move(layer));
     }
     const std::int64_t in = in_of(0);
     if (precision == Precision::bf16) {
       plan.input_f32 = dnnl::memory({{m, in}, dt::f32, tag::ab}, engine(), DNNL_MEMORY_NONE);
-      plan.input_buffer = at::empty({m, in}, opts);
-      plan.input = dnnl::memory({{m, in}, dt::bf16, tag::ab}, engine(), plan.input_buffer.data_ptr());
+      plan.input = dnnl::memory({{m, in}, dt::bf16, tag::ab}, engine(), DNNL_MEMORY_NONE);
       plan.to_bf16 = dnnl::reorder(plan.input_f32, plan.input);
+      plan.input_bytes = aligned(static_cast<std::size_t>(m * in) * 2);
     }
-    plan.scratch_buffer = at::empty({static_cast<std::int64_t>(scratch_bytes) + 64}, at::kByte);
-    plan.scratchpad = dnnl::memory({{static_cast<std::int64_t>(scratch_bytes)}, dt::u8, tag::a}, engine(),
-                                   plan.scratch_buffer.data_ptr());
+    plan.hidden_bytes = aligned(static_cast<std::size_t>(m) * widest_hidden * element);
+    plan.scratch_bytes = aligned(scratch_bytes + 1);
+    plan.scratchpad = dnnl::memory({{static_cast<std::int64_t>(scratch_bytes)}, dt::u8, tag::a}, engine(), DNNL_MEMORY_NONE);
     stream().wait();
     return plan;
   }
@@ -229,10 +252,18 @@ FusedMlp::~FusedMlp() = default;
 
 std::int64_t FusedMlp::packs() const { return impl_->packs; }
 std::int64_t FusedMlp::plans_built() const { return impl_->plans_built; }
+std::int64_t FusedMlp::workspace_bytes() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::int64_t total = 0;
+  for (const auto& [slot, w] : impl_->workspaces)
+    if (w.bytes.defined()) total += w.bytes.numel();
+  return total;
+}
 
 at::Tensor FusedMlp::forward(const std::vector<DenseLayer>& layers, const at::Tensor& x) {
   Impl& im = *impl_;
   Plan* found = nullptr;
+  char* base = nullptr;  // the slot's workspace, laid out as Plan says
   std::int64_t out_width = 0;
   const std::int64_t m = x.size(0);
   const Precision precision = InferenceScope::precision();
@@ -265,20 +296,24 @@ at::Tensor FusedMlp::forward(const std::vector<DenseLayer>& layers, const at::Te
       ++im.plans_built;
     }
     found = &it->second;
+    base = im.workspaces[std::get<3>(key)].base(found->workspace_bytes());
   }
   Plan& plan = *found;
+  char* const hidden[2] = {base, base + plan.hidden_bytes};
   const at::Tensor input = x.contiguous();
   auto& s = stream();
   void* src = input.data_ptr();
   if (precision == Precision::bf16) {
     plan.input_f32.set_data_handle(src);
+    plan.input.set_data_handle(base + 2 * plan.hidden_bytes);
     plan.to_bf16.execute(s, plan.input_f32, plan.input);
-    src = plan.input_buffer.data_ptr();
+    src = plan.input.get_data_handle();
   }
+  plan.scratchpad.set_data_handle(base + 2 * plan.hidden_bytes + plan.input_bytes);
   at::Tensor out = at::empty({m, out_width}, at::kFloat);
   for (std::size_t i = 0; i < plan.layers.size(); ++i) {
     LayerPlan& l = plan.layers[i];
-    void* dst = l.out.defined() ? l.out.data_ptr() : out.data_ptr();
+    void* dst = i + 1 < plan.layers.size() ? static_cast<void*>(hidden[i % 2]) : out.data_ptr();
     l.src.set_data_handle(src);
     l.dst.set_data_handle(dst);
     l.matmul.execute(s, {{DNNL_ARG_SRC, l.src},

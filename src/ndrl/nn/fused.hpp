@@ -1,6 +1,7 @@
 // Fused inference for chains of dense layers: every layer one oneDNN matmul primitive with its
 // bias and activation fused as post-ops, weights reordered once into the kernel's own layout
-// (packed), intermediate activations and scratch memory allocated once per batch size. Used by
+// (packed), one primitive set per batch size, and the intermediate activations and scratch memory
+// of all of them in one workspace per worker slot, grown to the largest batch run. Used by
 // nn::Mlp whenever no gradient is recorded (planning, evaluation, rollouts in a model, target
 // values), so that the planner's candidate rollouts run at the CPU's matrix-product rate rather
 // than at that of LibTorch's layer-by-layer glue.
@@ -88,6 +89,8 @@ class FusedMlp {
   std::int64_t packs() const;
   // How many batch-size plans (one primitive per layer each) were built (tests).
   std::int64_t plans_built() const;
+  // Bytes held for intermediate activations and scratch memory, over every worker slot (tests).
+  std::int64_t workspace_bytes() const;
 
  private:
   struct Impl;
