@@ -1,0 +1,5 @@
+format: 2
+epochs_done: 20
+state: state-20.pt
+model_pool: false
+phase: done

@@ -1,0 +1,19 @@
+# What this run's process last said of itself; `ndrl status DIR` reads it.
+experiment: mujoco-planning
+config: /root/.local/state/ndrl/sweeps/fig5-tier3/configs/hopper-no-pos/sac.yaml
+seed: 0
+state: finished
+pid: 7121
+host: vm
+started_utc: 2026-12-21T20:38:21Z
+updated_utc: 2026-12-21T21:05:11Z
+updated_unix: 1797887111
+run_unit: epoch
+run_total: 20
+run_done: 20
+run_rate_per_s: 0.012245161855892658
+run_eta_s: 0
+run_eta_estimate: false
+env_steps: 100000
+last_eval_return: 919.98004211488967
+last_eval_env_steps: 100000

@@ -1,0 +1,20 @@
+# What this run's process last said of itself; `ndrl status DIR` reads it.
+experiment: mujoco-planning
+config: /root/.local/state/ndrl/sweeps/fig5-tier3/configs/hopper-no-pos/sac.yaml
+seed: 1
+state: finished
+pid: 8504
+host: vm
+started_utc: 2026-12-21T21:05:14Z
+updated_utc: 2026-12-21T21:42:41Z
+updated_unix: 1797889361
+run_unit: epoch
+run_total: 20
+run_done: 20
+run_rate_per_s: 0.0087192335578179393
+run_eta_s: 0
+run_eta_estimate: false
+run_unit_growth_s: 5.1075112121263153
+env_steps: 100000
+last_eval_return: 2756.8640966071566
+last_eval_env_steps: 100000

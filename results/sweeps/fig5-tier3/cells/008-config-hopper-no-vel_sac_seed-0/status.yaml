@@ -1,0 +1,19 @@
+# What this run's process last said of itself; `ndrl status DIR` reads it.
+experiment: mujoco-planning
+config: /root/.local/state/ndrl/sweeps/fig5-tier3/configs/hopper-no-vel/sac.yaml
+seed: 0
+state: finished
+pid: 8845
+host: vm
+started_utc: 2026-12-21T21:42:48Z
+updated_utc: 2026-12-21T22:22:09Z
+updated_unix: 1797891729
+run_unit: epoch
+run_total: 20
+run_done: 20
+run_rate_per_s: 0.0085591878130824185
+run_eta_s: 0
+run_eta_estimate: false
+env_steps: 100000
+last_eval_return: 1986.6074205386412
+last_eval_env_steps: 100000
