@@ -3,24 +3,20 @@ experiment: mujoco-planning
 config: /root/.local/state/ndrl/sweeps/fig5-tier2/configs/lsde.yaml
 seed: 0
 state: running
-pid: 28451
+pid: 12345
 host: vm
-started_utc: 2026-12-18T20:06:13Z
-updated_utc: 2026-12-18T21:05:39Z
-updated_unix: 1797627939
+started_utc: 2026-12-21T22:48:28Z
+updated_utc: 2026-12-21T22:48:39Z
+updated_unix: 1797893319
 run_unit: epoch
 run_total: 20
-run_done: 11.681799999999999
-run_rate_per_s: 0.0033308126816590376
-run_eta_s: 2497.3484836910147
-run_eta_estimate: false
-phase: epoch 12/20 env steps
-phase_done: 3409
-phase_total: 5000
-phase_unit: steps
-phase_line: "epoch 12/20 env steps: 3409/5000 steps (68%), 22.7 steps/s, elapsed 2m 30s, ETA 1m 10s; run: epoch 12/20, ETA 41m 37s"
-phase_rate_per_s: 22.703107932932586
-phase_eta_s: 70.078511043509309
-env_steps: 58000
-last_eval_return: 51.743419961155588
-last_eval_env_steps: 55000
+run_done: 0
+run_rate_per_s: 0
+run_eta_estimate: true
+phase: lode fit
+phase_done: 71
+phase_total: 500
+phase_unit: epochs
+phase_line: "lode fit: 71/500 epochs (14%), 7.08 epochs/s, elapsed 10s, ETA 1m 01s; run: epoch 1/20, ETA ? (estimate until one epoch has finished)"
+phase_rate_per_s: 7.0834725712073769
+phase_eta_s: 60.563515378570457

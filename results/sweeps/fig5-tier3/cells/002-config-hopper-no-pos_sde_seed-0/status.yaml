@@ -6,21 +6,21 @@ state: running
 pid: 7110
 host: vm
 started_utc: 2026-12-21T20:38:02Z
-updated_utc: 2026-12-21T22:24:36Z
-updated_unix: 1797891876
+updated_utc: 2026-12-21T22:48:49Z
+updated_unix: 1797893329
 run_unit: epoch
 run_total: 20
-run_done: 4.4794
-run_rate_per_s: 0.00063197940217423832
-run_eta_s: 24558.711797573636
+run_done: 6.5327999999999999
+run_rate_per_s: 0.0007950282181826161
+run_eta_s: 16939.272961637969
 run_eta_estimate: false
-phase: epoch 5/20 env steps
-phase_done: 2397
+phase: epoch 7/20 env steps
+phase_done: 2664
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 5/20 env steps: 2397/5000 steps (48%), 0.881 steps/s, elapsed 45m 20s, ETA 49m 14s; run: epoch 5/20, ETA 6h 49m"
-phase_rate_per_s: 0.88122069891704635
-phase_eta_s: 2953.8570793887279
-env_steps: 22320
-last_eval_return: 276.88697411578397
-last_eval_env_steps: 20000
+phase_line: "epoch 7/20 env steps: 2664/5000 steps (53%), 6.29 steps/s, elapsed 7m 04s, ETA 6m 12s; run: epoch 7/20, ETA 4h 42m"
+phase_rate_per_s: 6.2878045697700244
+phase_eta_s: 371.51281883518192
+env_steps: 32594
+last_eval_return: 375.27885353840594
+last_eval_env_steps: 30000

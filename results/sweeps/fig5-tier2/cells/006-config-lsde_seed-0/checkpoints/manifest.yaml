@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 11
-state: state-11.pt
-models: models-11.pt
+epochs_done: 0
+state: state-0.pt
+models: models-0.pt
 model_pool: false
 phase: running

@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 4
-state: state-4.pt
-models: models-4.pt
+epochs_done: 6
+state: state-6.pt
+models: models-6.pt
 model_pool: false
 phase: running

@@ -1,5 +1,5 @@
 format: 2
-epochs_done: 1
-state: state-1.pt
+epochs_done: 20
+state: state-20.pt
 model_pool: false
-phase: running
+phase: done
