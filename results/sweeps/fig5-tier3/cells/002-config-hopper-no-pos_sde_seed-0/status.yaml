@@ -6,21 +6,21 @@ state: running
 pid: 7110
 host: vm
 started_utc: 2026-12-21T20:38:02Z
-updated_utc: 2026-12-21T22:48:49Z
-updated_unix: 1797893329
+updated_utc: 2026-12-21T22:52:52Z
+updated_unix: 1797893572
 run_unit: epoch
 run_total: 20
-run_done: 6.5327999999999999
-run_rate_per_s: 0.0007950282181826161
-run_eta_s: 16939.272961637969
+run_done: 6.79
+run_rate_per_s: 0.00080400904467307997
+run_eta_s: 16430.163426048708
 run_eta_estimate: false
 phase: epoch 7/20 env steps
-phase_done: 2664
+phase_done: 3950
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 7/20 env steps: 2664/5000 steps (53%), 6.29 steps/s, elapsed 7m 04s, ETA 6m 12s; run: epoch 7/20, ETA 4h 42m"
-phase_rate_per_s: 6.2878045697700244
-phase_eta_s: 371.51281883518192
-env_steps: 32594
+phase_line: "epoch 7/20 env steps: 3950/5000 steps (79%), 5.93 steps/s, elapsed 11m 06s, ETA 2m 57s; run: epoch 7/20, ETA 4h 33m"
+phase_rate_per_s: 5.9323661640966661
+phase_eta_s: 176.9951434142275
+env_steps: 33887
 last_eval_return: 375.27885353840594
 last_eval_env_steps: 30000
