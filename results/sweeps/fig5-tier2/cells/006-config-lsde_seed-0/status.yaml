@@ -6,17 +6,17 @@ state: running
 pid: 12345
 host: vm
 started_utc: 2026-12-21T22:48:28Z
-updated_utc: 2026-12-21T22:52:44Z
-updated_unix: 1797893564
+updated_utc: 2026-12-21T22:56:06Z
+updated_unix: 1797893766
 run_unit: epoch
 run_total: 20
 run_done: 0
 run_rate_per_s: 0
 run_eta_estimate: true
 phase: gan (WGAN-GP)
-phase_done: 2092
+phase_done: 3618
 phase_total: 5000
 phase_unit: iterations
-phase_line: "gan (WGAN-GP): 2092/5000 iterations (42%), 9.05 iterations/s, elapsed 3m 51s, ETA 5m 21s; run: epoch 1/20, ETA ? (estimate until one epoch has finished)"
-phase_rate_per_s: 9.0463266009864611
-phase_eta_s: 321.45644616488818
+phase_line: "gan (WGAN-GP): 3618/5000 iterations (72%), 8.35 iterations/s, elapsed 7m 13s, ETA 2m 45s; run: epoch 1/20, ETA ? (estimate until one epoch has finished)"
+phase_rate_per_s: 8.3513786927779528
+phase_eta_s: 165.48165887808636
