@@ -73,9 +73,8 @@ double trend_seconds_left(const UnitTrend& trend, int current, double fraction, 
 }
 
 std::string growth_text(const std::string& unit, double seconds_per_unit) {
-  const std::string by = std::isfinite(seconds_per_unit) && seconds_per_unit < 10.0
-                             ? fmt::format("{:.1f}s", seconds_per_unit)
-                             : format_duration(seconds_per_unit);
+  // format_duration prints "?" for what is not a finite duration (NaN fails the comparison).
+  const std::string by = seconds_per_unit < 10.0 ? fmt::format("{:.1f}s", seconds_per_unit) : format_duration(seconds_per_unit);
   return fmt::format("({}s growing by {} each)", unit, by);
 }
 

@@ -134,7 +134,8 @@ struct FusedMlp::Impl {
   std::int64_t in_of(std::size_t i) const { return weights[i].size(in_out[i] ? 0 : 1); }
   std::int64_t out_of(std::size_t i) const { return weights[i].size(in_out[i] ? 1 : 0); }
   // Per batch size, precision, thread count and worker slot (at::get_thread_num(): each thread of
-  // a parallel region has its own buffers; the packed weights are read-only once built).
+  // a parallel region sets the memory handles of plans of its own and runs them on its slot's
+  // workspace; the packed weights are read-only once built).
   std::map<std::tuple<std::int64_t, Precision, int, int>, Plan> plans;
   std::map<int, Workspace> workspaces;  // per worker slot; a node stays put while others are added
   std::uint64_t verified_scope = 0;
