@@ -168,6 +168,27 @@ TEST_F(RunEtaTest, EstimateUntilOneUnitHasFinished) {
   EXPECT_EQ(run_eta_text(), "") << "no run after its end";
 }
 
+// A first epoch that opens with a long model round (the N-SDE's first GAN fit) and then its
+// env steps: the estimate is that epoch's time so far plus the rest of its steps at their own
+// rate, times the epochs, not the round spread over the run's first 2%.
+TEST_F(RunEtaTest, AnEstimateBeforeTheFirstUnitTakesTheSharingPhaseAtItsOwnRate) {
+  begin_run(dir, "experiment: x\n");
+  plan_run("epoch", 20, 0);
+  {
+    Phase round("gan", 5000, "iterations");
+    t += 480;
+    round.update(5000);
+    EXPECT_TRUE(contains(round.line(), "run: epoch 1/20, ETA ? (estimate")) << round.line();
+  }
+  Phase steps("epoch 1/20 env steps", 5000, "steps", Share::run);
+  t += 25;
+  steps.update(100);  // 2% in 25 s: 1,225 s more for this epoch, which then took 1,730 s
+  EXPECT_EQ(run_eta_text(), "run: epoch 1/20, ETA 9h 28m (estimate until one epoch has finished)")
+      << "1,225 + 19 x 1,730 s = 34,095 s";
+  EXPECT_NEAR(status()["run_rate_per_s"].as<double>(), 1.0 / 1730.0, 1e-12);
+  end_run(dir, false);
+}
+
 TEST_F(RunEtaTest, ResumedRunCountsTheUnitsOfThisProcess) {
   begin_run(dir, "experiment: x\n");
   plan_run("epoch", 10, 6);  // 6 done before this process

@@ -190,17 +190,30 @@ std::optional<RunEta> run_eta(const State& s, double now) {
   if (s.runs.empty() || !s.runs.back().planned || s.runs.back().total <= 0) return std::nullopt;
   const RunTrack& r = s.runs.back();
   double fraction = 0.0;
+  const Phase* sharing = nullptr;
   for (auto it = s.phases.rbegin(); it != s.phases.rend(); ++it)
     if ((*it)->share() == Share::run) {
-      fraction = std::min((*it)->fraction(), 0.999);
+      sharing = *it;
+      fraction = std::min(sharing->fraction(), 0.999);
       break;
     }
   RunEta eta;
   eta.done_now = std::min<double>(r.total, r.done + fraction);
-  if (r.unit_finished_here() && r.done > r.first_done)
+  if (r.unit_finished_here() && r.done > r.first_done) {
     eta.e = estimate(eta.done_now - r.first_done, r.total - eta.done_now, now - r.first_done_s);
-  else
+  } else if (r.unit_finished_here()) {
     eta.e = estimate(eta.done_now - r.done_at_start, r.total - eta.done_now, now - r.plan_s);
+  } else if (const auto rest = sharing ? sharing->estimate_now().eta_s : std::nullopt) {
+    // No unit finished yet: this one takes what has passed since the plan (a model round
+    // before the sharing phase, a restore) and the rest of the sharing phase at its own rate,
+    // and each later unit as long. The run's overall fraction would stretch that first part
+    // over the whole run: a 10-minute model round and 2% of the first epoch's steps read as days.
+    const double unit_s = (now - r.plan_s) + *rest;
+    if (unit_s > 0.0) {
+      eta.e.rate = 1.0 / unit_s;
+      eta.e.eta_s = *rest + unit_s * (r.total - r.done - 1);
+    }
+  }
   const UnitTrend trend = unit_trend(r.later_units);
   if (trend.growing && eta.e.eta_s) {
     eta.e.eta_s = trend_seconds_left(trend, r.done, fraction, r.total);
