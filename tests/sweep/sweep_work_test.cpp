@@ -63,6 +63,35 @@ TEST(RemainingWork, RunningCellsByTheirEtaOthersByTheirGroupsFinishedSeeds) {
   EXPECT_EQ(left.unmeasured, unmeasured);
 }
 
+// A config with no finished seed yet: its unfinished seeds' timed epochs, worked out by hand.
+TEST(RemainingWork, AConfigWithNoFinishedSeedGoesByTheEpochsItsSeedsHaveTimed) {
+  using S = CellState;
+  auto cell = [](std::string group, S state, std::vector<double> epoch_s, int epochs) {
+    CellCost c{std::move(group), state, std::nullopt, 0.0, std::nullopt};
+    c.epoch_s = std::move(epoch_s);
+    c.epochs = epochs;
+    return c;
+  };
+  const std::vector<CellCost> cells{
+      // epoch 0 900 s; the later ones' median 790 (one paused epoch of 3,000 s does not drag it),
+      // not growing: 15 epochs left at 790
+      cell("sde", S::interrupted, {900, 800, 3000, 700, 780}, 20),
+      cell("sde", S::pending, {}, 0),  // 900 + 19 x 790, its length from its group
+      // later epochs 500, 600, 700, 800: growing on the line 400 + 100 u; epochs 5-19 left
+      cell("mbpo", S::interrupted, {400, 500, 600, 700, 800}, 20),
+      cell("mbpo", S::pending, {}, 0),  // 400 + the line over epochs 1-19
+      cell("lsde", S::pending, {}, 0),  // nothing timed: not estimated
+  };
+  const RemainingWork left = estimate_remaining(cells);
+  const double sde_rest = 15 * 790.0, sde_new = 900 + 19 * 790.0;
+  const double mbpo_rest = 15 * 400.0 + 100.0 * (5 + 19) * 15 / 2, mbpo_new = 400 + 19 * 400.0 + 100.0 * 19 * 20 / 2;
+  EXPECT_DOUBLE_EQ(left.seconds, sde_rest + sde_new + mbpo_rest + mbpo_new);
+  EXPECT_EQ(left.cells, 4);
+  EXPECT_EQ(left.from_epochs, 4);
+  EXPECT_DOUBLE_EQ(left.longest_s, mbpo_new);
+  EXPECT_EQ(left.unmeasured, (std::map<std::string, int>{{"lsde", 1}}));
+}
+
 TEST(RemainingWork, ManyCellsAtOnceShareTheirTime) {
   const RemainingWork left = estimate_remaining({{"a", CellState::done, 100.0, 1.0, std::nullopt},
                                                  {"a", CellState::pending, std::nullopt, 0.0, std::nullopt},

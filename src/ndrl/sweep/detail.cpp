@@ -16,6 +16,7 @@
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/files.hpp"
 #include "ndrl/core/process.hpp"
+#include "ndrl/core/progress.hpp"
 
 namespace ndrl::sweep::detail {
 namespace fs = std::filesystem;
@@ -197,21 +198,65 @@ double RemainingWork::wall_s(int at_once) const {
   return std::max(longest_s, seconds / std::max(1, at_once));
 }
 
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// A group's epoch costs from its unfinished cells' timed epochs (see CellCost).
+struct EpochCosts {
+  std::vector<double> first, later;
+  std::vector<progress::UnitPoint> points;  // the later epochs by index, for their trend
+  int epochs = 0;                           // the runs' length, as the cells that know it say
+
+  void add(const CellCost& c) {
+    for (std::size_t i = 0; i < c.epoch_s.size(); ++i) {
+      (i == 0 ? first : later).push_back(c.epoch_s[i]);
+      if (i > 0) points.push_back({static_cast<double>(i), c.epoch_s[i], 1.0});
+    }
+    epochs = std::max(epochs, c.epochs);
+  }
+  bool known() const { return epochs > 0 && (!first.empty() || !later.empty()); }
+  // The seconds of epochs `from` .. epochs-1.
+  double seconds_from(int from) const {
+    const double first_s = first.empty() ? median(later) : median(first);
+    const double later_s = later.empty() ? first_s : median(later);
+    const progress::UnitTrend trend = progress::unit_trend(points);
+    double total = 0.0;
+    for (int u = std::max(0, from); u < epochs; ++u)
+      total += u == 0 ? first_s : trend.growing ? std::max(0.0, trend.intercept + trend.slope * u) : later_s;
+    return total;
+  }
+};
+
+}  // namespace
+
 RemainingWork estimate_remaining(const std::vector<CellCost>& cells) {
   std::map<std::string, std::pair<double, int>> cost;  // group -> (sum, count) over done cells
+  std::map<std::string, EpochCosts> epochs;            // group -> its unfinished cells' epochs
   for (const auto& c : cells)
     if (c.state == CellState::done && c.cost_s) {
       auto& [sum, n] = cost[c.group];
       sum += *c.cost_s;
       ++n;
+    } else if (c.state != CellState::done) {
+      epochs[c.group].add(c);
     }
   RemainingWork left;
   for (const auto& c : cells) {
     if (c.state == CellState::done) continue;
     std::optional<double> seconds;
-    if (c.state == CellState::running && c.eta_s) seconds = std::max(0.0, *c.eta_s);
-    else if (const auto it = cost.find(c.group); it != cost.end())
+    if (c.state == CellState::running && c.eta_s) {
+      seconds = std::max(0.0, *c.eta_s);
+    } else if (const auto it = cost.find(c.group); it != cost.end()) {
       seconds = it->second.first / it->second.second * (1.0 - std::clamp(c.fraction_done, 0.0, 1.0));
+    } else if (const EpochCosts& e = epochs[c.group]; e.known()) {
+      seconds = e.seconds_from(static_cast<int>(c.epoch_s.size()));
+      ++left.from_epochs;
+    }
     if (seconds) {
       left.seconds += *seconds;
       left.longest_s = std::max(left.longest_s, *seconds);

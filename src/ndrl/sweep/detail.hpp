@@ -105,17 +105,24 @@ class SweepWork {
 // What is left of a sweep in cell time (the seconds one cell runs, on the cores it was given),
 // for `ndrl sweep status`: a running cell by its own ETA (status.yaml), any other unfinished cell
 // by the mean cost of the finished cells of its group (the cells that differ only in their seed),
-// less the share of its run it has done. An unfinished cell without either is counted apart.
+// less the share of its run it has done. In a group with no finished cell, the epochs its
+// unfinished cells timed stand in: epoch 0 (warm-up and the first model round) at the median of
+// the group's first epochs, each later one at the median of the later ones, or on their line
+// where they grow beyond noise (progress::unit_trend; MBPO refits on a growing pool), summed over
+// the epochs each cell has still to run. An unfinished cell without any of these is counted apart.
 struct CellCost {
   std::string group;               // SweepCell::group()
   CellState state = CellState::pending;
   std::optional<double> cost_s;    // a done cell: the seconds its whole run took
   double fraction_done = 0.0;      // an unfinished cell: the share of its run done
   std::optional<double> eta_s;     // a running cell: its run's ETA
+  std::vector<double> epoch_s;     // an unfinished cell: the seconds of each epoch it has finished
+  int epochs = 0;                  // its run's epochs (0: not known, e.g. a cell not begun)
 };
 struct RemainingWork {
   double seconds = 0.0;                   // the cell time of the unfinished cells estimated
   int cells = 0;                          // how many unfinished cells that is
+  int from_epochs = 0;                    // of them, estimated from unfinished seeds' epochs
   double longest_s = 0.0;                 // the longest of them
   std::map<std::string, int> unmeasured;  // group -> unfinished cells of it without an estimate
   // The wall time with `at_once` cells running side by side: the cell time shared out, but no

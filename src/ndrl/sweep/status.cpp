@@ -58,25 +58,30 @@ std::string cell_progress(const fs::path& cell_dir) {
   return text;
 }
 
-// A done cell's whole run time: its one attempt's wall time, or for a resumed cell (whose status
-// keeps its last attempt only) the sum of the epochs its run timed (metrics.csv `time` rows
-// `epoch_seconds`); nothing when neither is known.
-std::optional<double> cell_cost(const fs::path& cell_dir, const CellStatus& s) {
-  if (s.attempt == 1 && s.finished_unix > s.started_unix && s.started_unix > 0) return elapsed_s(s);
+// The seconds of each epoch a cell's run has timed (metrics.csv `time` rows `epoch_seconds`, in
+// order); none without a metrics.csv of epochs.
+std::vector<double> timed_epochs(const fs::path& cell_dir) {
+  std::vector<double> seconds;
   try {
     const TextCsv metrics = read_text_csv(cell_dir / "metrics.csv");
     const std::size_t phase = metrics.column("phase"), metric = metrics.column("metric"), value = metrics.column("value");
-    double total = 0.0;
-    int epochs = 0;
     for (const auto& row : metrics.rows)
-      if (row[phase] == "time" && row[metric] == "epoch_seconds") {
-        total += std::stod(row[value]);
-        ++epochs;
-      }
-    if (epochs > 0) return total;
+      if (row[phase] == "time" && row[metric] == "epoch_seconds") seconds.push_back(std::stod(row[value]));
   } catch (const std::exception&) {  // no metrics.csv, or not one of epochs
+    seconds.clear();
   }
-  return std::nullopt;
+  return seconds;
+}
+
+// A done cell's whole run time: its one attempt's wall time, or for a resumed cell (whose status
+// keeps its last attempt only) the sum of the epochs its run timed; nothing when neither is known.
+std::optional<double> cell_cost(const fs::path& cell_dir, const CellStatus& s) {
+  if (s.attempt == 1 && s.finished_unix > s.started_unix && s.started_unix > 0) return elapsed_s(s);
+  const std::vector<double> epochs = timed_epochs(cell_dir);
+  if (epochs.empty()) return std::nullopt;
+  double total = 0.0;
+  for (double e : epochs) total += e;
+  return total;
 }
 
 // "left: about 13.2 h of cell time in 12 unfinished cells (...), about 6.6 h with 2 at a time, as
@@ -86,7 +91,9 @@ std::string remaining_text(const RemainingWork& left, int running) {
   if (left.cells > 0) {
     text = "left: about " + format_duration(left.seconds) + " of cell time in " + std::to_string(left.cells) +
            " unfinished cell" + (left.cells == 1 ? "" : "s") +
-           " (from the running cells' ETAs and the finished seeds of each config)";
+           " (from the running cells' ETAs and the finished seeds of each config" +
+           (left.from_epochs > 0 ? ", and for " + std::to_string(left.from_epochs) + " cells of configs with none finished, the epochs their seeds have timed" : std::string()) +
+           ")";
     if (running > 1)
       text += ", about " + format_duration(left.wall_s(running)) + " with " + std::to_string(running) +
               " at a time, as now";
@@ -152,7 +159,7 @@ int print_sweep_status(const Sweep& sweep) {
         s.state == CellState::running && s.slurm_job.empty() && !running_here(s) && s.host == hostname();
     const CellState shown = gone ? CellState::interrupted : s.state;
     ++counts[shown];
-    CellCost cost{cell.group(), shown, std::nullopt, 0.0, std::nullopt};
+    CellCost cost{cell.group(), shown, std::nullopt, 0.0, std::nullopt, {}, 0};
     if (s.state == CellState::done) {
       cost.cost_s = cell_cost(sweep.cell_dir(cell), s);
     } else if (fs::exists(sweep.cell_dir(cell) / "config.yaml")) {
@@ -160,6 +167,8 @@ int print_sweep_status(const Sweep& sweep) {
         const RunReport r = read_run_report(sweep.cell_dir(cell));
         if (r.run_total > 0) cost.fraction_done = r.run_done / r.run_total;
         if (r.state == RunState::running) cost.eta_s = r.run_eta_at(std::time(nullptr));
+        if (r.run_unit == "epoch") cost.epochs = static_cast<int>(r.run_total);
+        cost.epoch_s = timed_epochs(sweep.cell_dir(cell));
       } catch (const std::exception&) {  // a run directory it cannot read: no estimate of its own
       }
     }
