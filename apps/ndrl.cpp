@@ -324,9 +324,15 @@ int main(int argc, char** argv) {
       "plot",
       "Draw an experiment's figures (PNG and PDF) and claims from one or more of its run directories (several: "
       "seeds). Given a sweep directory: its summary.csv, curves.csv and figures, then each experiment's own figures "
-      "over the finished cells in <figures>/<experiment>/");
-  plot_cmd->add_option("run_dirs", plot_dirs, "Run directories of one experiment, or one sweep directory")->required();
-  plot_cmd->add_option("--out", plot_out, "Figure directory (default <first run dir>/figures)");
+      "over the finished cells in <figures>/<experiment>/. Given several sweep directories (a grid in parts, "
+      "such as Fig. 5's tiers) and --out: each experiment's figures over the finished cells of all of them, in "
+      "<out>/<experiment>/");
+  plot_cmd->add_option("run_dirs", plot_dirs,
+                       "Run directories of one experiment, one sweep directory, or several sweep directories (with --out)")
+      ->required();
+  plot_cmd->add_option("--out", plot_out,
+                       "Figure directory (default <first run dir>/figures, or <sweep dir>/figures; required with "
+                       "several sweep directories)");
 
   SweepArgs sweep;
   auto* sweep_cmd = app.add_subcommand(

@@ -64,20 +64,16 @@ std::string run_experiment_name(const std::filesystem::path& dir) {
   return experiment.Scalar();
 }
 
-// A sweep directory: the aggregate (summary.csv, curves.csv, figures/curve_*, figures/iqm), then
-// each experiment's own figures and claims over the sweep's finished cells (its seeds together)
-// in figures/<experiment>/, as `ndrl plot CELL_DIR...` would draw them.
-int plot_sweep(const std::string& dir, const std::string& out) {
-  const auto sweep = ndrl::sweep::load_sweep(dir);
-  ndrl::sweep::aggregate_sweep(sweep);
-  if (const int rc = run_plot_script("sweep", {dir}, out); rc != 0) return rc;
+// Each experiment's own figures and claims over the finished cells of `sweeps` (their seeds
+// together), in <figures>/<experiment>/, as `ndrl plot CELL_DIR...` would draw them.
+int plot_finished_cells(const std::vector<ndrl::sweep::Sweep>& sweeps, const std::filesystem::path& figures) {
   std::map<std::string, std::vector<std::string>> done;  // experiment -> finished cell dirs
-  for (const auto& cell : sweep.cells) {
-    const auto cell_dir = sweep.cell_dir(cell);
-    if (ndrl::sweep::read_cell_status(cell_dir).state == ndrl::sweep::CellState::done)
-      done[run_experiment_name(cell_dir)].push_back(cell_dir.string());
-  }
-  const std::filesystem::path figures = out.empty() ? sweep.dir / "figures" : std::filesystem::path(out);
+  for (const auto& sweep : sweeps)
+    for (const auto& cell : sweep.cells) {
+      const auto cell_dir = sweep.cell_dir(cell);
+      if (ndrl::sweep::read_cell_status(cell_dir).state == ndrl::sweep::CellState::done)
+        done[run_experiment_name(cell_dir)].push_back(cell_dir.string());
+    }
   for (const auto& [experiment, dirs] : done) {
     if (!std::filesystem::exists(data_path("tools/plot") / (experiment + ".py"))) continue;
     std::printf("%s figures of %zu finished cell(s):\n", experiment.c_str(), dirs.size());
@@ -86,11 +82,40 @@ int plot_sweep(const std::string& dir, const std::string& out) {
   return 0;
 }
 
+// A sweep directory: the aggregate (summary.csv, curves.csv, figures/curve_*, figures/iqm), then
+// each experiment's own figures and claims over the sweep's finished cells.
+int plot_sweep(const std::string& dir, const std::string& out) {
+  const auto sweep = ndrl::sweep::load_sweep(dir);
+  ndrl::sweep::aggregate_sweep(sweep);
+  if (const int rc = run_plot_script("sweep", {dir}, out); rc != 0) return rc;
+  return plot_finished_cells({sweep}, out.empty() ? sweep.dir / "figures" : std::filesystem::path(out));
+}
+
+// Several sweep directories, the parts of one grid (Fig. 5's tiers): each experiment's figures
+// over the finished cells of all of them, in <out>/<experiment>/. Each sweep keeps its own
+// aggregate (`ndrl plot SWEEP_DIR`); no file is written inside them.
+int plot_sweeps(const std::vector<std::string>& dirs, const std::string& out) {
+  if (out.empty())
+    throw BadInput("plot: --out is required with several sweep directories (where the figures over all of them go)");
+  std::vector<ndrl::sweep::Sweep> sweeps;
+  for (const auto& dir : dirs) {
+    std::error_code ec;
+    if (!std::filesystem::exists(dir, ec)) throw BadInput("plot: '" + dir + "' does not exist");
+    if (!ndrl::sweep::is_sweep_dir(dir))
+      throw BadInput("plot: '" + dir + "' is not a sweep directory (no sweep.yaml); give run directories, one sweep " +
+                     "directory, or several sweep directories with --out");
+    sweeps.push_back(ndrl::sweep::load_sweep(dir));
+  }
+  return plot_finished_cells(sweeps, out);
+}
+
 }  // namespace
 
 int plot(const std::vector<std::string>& run_dirs, const std::string& out) {
   if (!out.empty()) require_writable_dir("--out", out);
   if (run_dirs.size() == 1 && ndrl::sweep::is_sweep_dir(run_dirs[0])) return plot_sweep(run_dirs[0], out);
+  if (std::any_of(run_dirs.begin(), run_dirs.end(), [](const std::string& d) { return ndrl::sweep::is_sweep_dir(d); }))
+    return plot_sweeps(run_dirs, out);
   std::string experiment;
   for (const auto& dir : run_dirs) {
     const std::string name = run_experiment_name(dir);

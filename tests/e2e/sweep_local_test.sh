@@ -263,6 +263,27 @@ else
   fail "plot:"; cat "$tmp/plot.log"
 fi
 
+# Several sweeps, the parts of one grid: the experiment's figures over the finished cells of all
+# of them (this sweep's 4 and the twin's 3; its cell 1 is not done), in --out and only there.
+touch "$tmp/grid.marker"
+sleep 1  # whole-second file times: a file the plot writes is newer than the marker
+if "$ndrl" plot "$out" "$twin" --out "$tmp/grid" >"$tmp/grid.log" 2>&1; then
+  head -1 "$tmp/grid/cartpole-transition/claims.txt" | grep -q "^cartpole-transition: 7 run(s): " ||
+    fail "grid plot: $(head -1 "$tmp/grid/cartpole-transition/claims.txt")"
+  [ -s "$tmp/grid/cartpole-transition/distance.png" ] || fail "grid plot: no distance.png"
+  [ -e "$tmp/grid/summary.csv" ] && fail "grid plot wrote an aggregate"
+  written=$(find "$out" "$twin" -newer "$tmp/grid.marker" -type f)
+  [ -z "$written" ] || fail "grid plot wrote inside the sweeps: $written"
+else
+  fail "grid plot:"; cat "$tmp/grid.log"
+fi
+"$ndrl" plot "$out" "$twin" >"$tmp/grid-noout.log" 2>&1
+[ $? -eq 2 ] && grep -q "^ndrl: plot: --out is required with several sweep directories" "$tmp/grid-noout.log" ||
+  fail "grid plot without --out: $(cat "$tmp/grid-noout.log")"
+"$ndrl" plot "$out" "$cells/000-seed-0" --out "$tmp/grid-mixed" >"$tmp/grid-mixed.log" 2>&1
+[ $? -eq 2 ] && grep -q "is not a sweep directory" "$tmp/grid-mixed.log" && [ ! -e "$tmp/grid-mixed" ] ||
+  fail "plot of a sweep and a run directory: $(cat "$tmp/grid-mixed.log")"
+
 # scripts/publish-sweep: the published copy holds every file of the sweep but the checkpoints,
 # unfinished fits, locks, stdout.log and the plot's own files at the top (drawn on the published
 # copy, never replaced by the live directory's), byte for byte; a second copy changes nothing; a
