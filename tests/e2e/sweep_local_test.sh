@@ -265,17 +265,17 @@ fi
 
 # Several sweeps, the parts of one grid: the experiment's figures over the finished cells of all
 # of them (this sweep's 4 and the twin's 3; its cell 1 is not done), in --out and only there.
-touch "$tmp/grid.marker"
+touch "$tmp/grid-plot.marker"
 sleep 1  # whole-second file times: a file the plot writes is newer than the marker
-if "$ndrl" plot "$out" "$twin" --out "$tmp/grid" >"$tmp/grid.log" 2>&1; then
-  head -1 "$tmp/grid/cartpole-transition/claims.txt" | grep -q "^cartpole-transition: 7 run(s): " ||
-    fail "grid plot: $(head -1 "$tmp/grid/cartpole-transition/claims.txt")"
-  [ -s "$tmp/grid/cartpole-transition/distance.png" ] || fail "grid plot: no distance.png"
-  [ -e "$tmp/grid/summary.csv" ] && fail "grid plot wrote an aggregate"
-  written=$(find "$out" "$twin" -newer "$tmp/grid.marker" -type f)
+if "$ndrl" plot "$out" "$twin" --out "$tmp/grid-plot" >"$tmp/grid-plot.log" 2>&1; then
+  head -1 "$tmp/grid-plot/cartpole-transition/claims.txt" | grep -q "^cartpole-transition: 7 run(s): " ||
+    fail "grid plot: $(head -1 "$tmp/grid-plot/cartpole-transition/claims.txt")"
+  [ -s "$tmp/grid-plot/cartpole-transition/distance.png" ] || fail "grid plot: no distance.png"
+  [ -e "$tmp/grid-plot/summary.csv" ] && fail "grid plot wrote an aggregate"
+  written=$(find "$out" "$twin" -newer "$tmp/grid-plot.marker" -type f)
   [ -z "$written" ] || fail "grid plot wrote inside the sweeps: $written"
 else
-  fail "grid plot:"; cat "$tmp/grid.log"
+  fail "grid plot:"; cat "$tmp/grid-plot.log"
 fi
 "$ndrl" plot "$out" "$twin" >"$tmp/grid-noout.log" 2>&1
 [ $? -eq 2 ] && grep -q "^ndrl: plot: --out is required with several sweep directories" "$tmp/grid-noout.log" ||
@@ -312,7 +312,7 @@ else
 fi
 
 # scripts/fig5-grid refuses what it cannot run, with exit status 2 and the value named.
-for args in "" "run" "run /no/such/ndrl" "run $ndrl 1m" "launch"; do
+for args in "" "run" "run /no/such/ndrl" "run $ndrl 1m" "launch" "plot" "plot /no/such/ndrl"; do
   # shellcheck disable=SC2086
   "$root/scripts/fig5-grid" $args >"$tmp/grid.log" 2>&1
   rc=$?
