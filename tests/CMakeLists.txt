@@ -56,7 +56,10 @@ set_tests_properties(e2e.plot_hostile_input PROPERTIES LABELS "e2e")
 # uninterrupted ones.
 add_test(NAME e2e.kill_at_write
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/kill_at_write_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
-set_tests_properties(e2e.kill_at_write PROPERTIES LABELS "e2e")
+# About 140 starts of the binary (a killed run and its rerun per write of five experiments): a
+# few minutes on a quiet machine, more than the presets' 900 s on one whose two cores are busy
+# with other work (2026-12-22: timed out at 900 s beside two sweep cells, 2 of 5 experiments done).
+set_tests_properties(e2e.kill_at_write PROPERTIES LABELS "e2e" TIMEOUT 3600)
 add_test(NAME e2e.interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/interrupt_test.sh $<TARGET_FILE:ndrl> ${CMAKE_SOURCE_DIR})
 set_tests_properties(e2e.interrupt PROPERTIES LABELS "e2e")
 # Progress lines on and off a terminal, --quiet, and `ndrl status` on the four states of a run.
