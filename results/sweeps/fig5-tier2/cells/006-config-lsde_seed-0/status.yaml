@@ -6,21 +6,21 @@ state: running
 pid: 25574
 host: vm
 started_utc: 2026-12-21T23:36:51Z
-updated_utc: 2026-12-22T01:43:27Z
-updated_unix: 1797903807
+updated_utc: 2026-12-22T02:08:38Z
+updated_unix: 1797905318
 run_unit: epoch
 run_total: 20
-run_done: 7.6692
-run_rate_per_s: 0.0011880492633689595
-run_eta_s: 10379.030887181787
+run_done: 9.4011999999999993
+run_rate_per_s: 0.0011790809244371563
+run_eta_s: 8989.0352564726818
 run_eta_estimate: false
-phase: epoch 8/20 env steps
-phase_done: 3346
+phase: epoch 10/20 env steps
+phase_done: 2006
 phase_total: 5000
 phase_unit: steps
-phase_line: "epoch 8/20 env steps: 3346/5000 steps (67%), 6.26 steps/s, elapsed 8m 54s, ETA 4m 24s; run: epoch 8/20, ETA 2h 52m"
-phase_rate_per_s: 6.2622121218204008
-phase_eta_s: 264.12391784633263
-env_steps: 38000
-last_eval_return: 47.446521903670074
-last_eval_env_steps: 35000
+phase_line: "epoch 10/20 env steps: 2006/5000 steps (40%), 5.52 steps/s, elapsed 6m 03s, ETA 9m 02s; run: epoch 10/20, ETA 2h 29m"
+phase_rate_per_s: 5.5224257306396778
+phase_eta_s: 542.15305846280648
+env_steps: 47000
+last_eval_return: 45.914621696486904
+last_eval_env_steps: 45000

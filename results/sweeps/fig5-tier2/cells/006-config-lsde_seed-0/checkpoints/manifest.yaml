@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 7
-state: state-7.pt
-models: models-7.pt
+epochs_done: 9
+state: state-9.pt
+models: models-9.pt
 model_pool: false
 phase: running
