@@ -225,10 +225,10 @@ struct EpochCosts {
     const double first_s = first.empty() ? median(later) : median(first);
     const double later_s = later.empty() ? first_s : median(later);
     const progress::UnitTrend trend = progress::unit_trend(points);
-    double total = 0.0;
-    for (int u = std::max(0, from); u < epochs; ++u)
-      total += u == 0 ? first_s : trend.growing ? std::max(0.0, trend.intercept + trend.slope * u) : later_s;
-    return total;
+    const int later_from = std::max(1, from);  // the first later epoch still to run
+    const double later_total = trend.growing ? progress::trend_seconds_left(trend, later_from, 0.0, epochs)
+                                             : later_s * std::max(0, epochs - later_from);
+    return (from <= 0 ? first_s : 0.0) + later_total;
   }
 };
 
