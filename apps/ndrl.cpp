@@ -215,6 +215,7 @@ struct SweepArgs {
   std::string file;
   std::string launcher = "local";
   int jobs = 0;
+  int cpus = 0;  // --cpus: each cell's CPUs in place of the sweep file's resources.cpus; 0 = the file's
   bool dry_run = false;
   std::string out;
   std::string dir;  // of `sweep status` and `sweep run-cell`
@@ -241,7 +242,9 @@ int cmd_sweep(const SweepArgs& args, const std::string& log_level) {
   ndrl::sweep::parse_cell_selection(args.cells, static_cast<int>(ndrl::sweep::expand_sweep(spec).size()));
   // Each cell's config is checked as `ndrl run` would check it, before the sweep begins.
   const auto check = [](const Config& config) { experiments::prepare_experiment(config, "unused"); };
-  const auto sweep = ndrl::sweep::open_sweep(spec, args.out, create, check);
+  auto sweep = ndrl::sweep::open_sweep(spec, args.out, create, check);
+  // For this launch only: sweep.yaml in the directory keeps the file's resources.
+  if (args.cpus > 0) sweep.spec.resources.cpus = args.cpus;
   if (args.launcher == "slurm") return ndrl::sweep::submit_sweep_slurm(sweep, {log_level, args.dry_run, args.cells});
   return ndrl::sweep::run_sweep_local(sweep, {args.jobs, log_level, args.dry_run, args.cells});
 }
@@ -347,6 +350,12 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--jobs", sweep.jobs,
                         "Local: cells at once, 1-256 (default: cores / resources.cpus, at least 1); each cell gets "
                         "max(1, min(resources.cpus, cores / jobs)) LibTorch threads")
+      ->check(CLI::Range(1, 256));
+  sweep_cmd->add_option("--cpus", sweep.cpus,
+                        "Each cell's CPUs (LibTorch threads), 1-256, for this launch in place of the sweep file's "
+                        "resources.cpus (default: the file's): local, the --jobs default becomes cores / cpus; "
+                        "Slurm, --cpus-per-task. Threads change a cell's numbers (the same seed and thread count "
+                        "give the same numbers); each run records its own")
       ->check(CLI::Range(1, 256));
   sweep_cmd->add_flag("--dry-run", sweep.dry_run,
                       "Print the cells and do nothing (slurm: write the script without submitting it)");

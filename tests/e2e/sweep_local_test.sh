@@ -71,6 +71,20 @@ for c in 001-seed-1 003-seed-3; do
 done
 for c in 000-seed-0 002-seed-2; do [ -e "$tmp/picked/cells/$c" ] && fail "--cells 1,3 ran $c"; done
 
+# --cpus: each cell's CPUs for this launch in place of the file's resources.cpus (1 here): the
+# default --jobs is cores / cpus, each cell gets min(cpus, cores / jobs) threads, and its run
+# records them; the sweep directory keeps the file's resources.
+cores=$(nproc)
+want_jobs=$((cores / 2 > 0 ? cores / 2 : 1))
+want_threads=$((cores / want_jobs < 2 ? cores / want_jobs : 2))
+"$ndrl" sweep "$tmp/tiny.yaml" --out "$tmp/cpus" --cells 0 --cpus 2 >"$tmp/cpus.log" 2>&1 ||
+  { fail "--cpus 2"; cat "$tmp/cpus.log"; }
+grep -q "$want_jobs at a time with $want_threads LibTorch threads each" "$tmp/cpus.log" ||
+  { fail "--cpus 2 on $cores cores: want $want_jobs at a time with $want_threads threads"; cat "$tmp/cpus.log"; }
+recorded=$(tail -n 1 "$tmp/cpus/cells/000-seed-0/provenance.csv" 2>/dev/null | cut -d, -f5)
+[ "$recorded" = "$want_threads" ] || fail "--cpus 2: the cell's run recorded threads '$recorded', want $want_threads"
+grep -q "cpus: 1\b" "$tmp/cpus/sweep.yaml" || { fail "--cpus changed the sweep directory's resources"; cat "$tmp/cpus/sweep.yaml"; }
+
 # A sweep launched with a relative --out keeps its configs and names nothing outside itself, so
 # it can be moved (or committed) and resumed there, without its sweep file's configs.
 cmp -s "$tmp/picked/configs/transition.yaml" "$root/configs/cartpole/transition.yaml" ||
@@ -312,7 +326,7 @@ else
 fi
 
 # scripts/fig5-grid refuses what it cannot run, with exit status 2 and the value named.
-for args in "" "run" "run /no/such/ndrl" "run $ndrl 1m" "launch" "plot" "plot /no/such/ndrl"; do
+for args in "" "run" "run /no/such/ndrl" "run $ndrl 1m" "run $ndrl 0 0" "run $ndrl 0 2x" "run $ndrl 0 1 x" "launch" "plot" "plot /no/such/ndrl"; do
   # shellcheck disable=SC2086
   "$root/scripts/fig5-grid" $args >"$tmp/grid.log" 2>&1
   rc=$?
@@ -322,6 +336,8 @@ done
   fail "fig5-grid run with a missing binary does not name it"
 "$root/scripts/fig5-grid" run "$ndrl" 1m 2>&1 | grep -q "DELAY = 1m: must be a whole number" ||
   fail "fig5-grid run with a bad delay does not name it"
+"$root/scripts/fig5-grid" run "$ndrl" 0 0 2>&1 | grep -q "CPUS = 0: must be a whole number of CPUs, 1 or more" ||
+  fail "fig5-grid run with 0 CPUs does not name it"
 "$root/scripts/fig5-grid" status /no/such/ndrl >"$tmp/grid.log" 2>&1
 [ $? -eq 2 ] || fail "fig5-grid status with a missing binary did not exit 2: $(cat "$tmp/grid.log")"
 
