@@ -106,6 +106,12 @@ sbatch --test-only "$script" >"$tmp/test-only.log" 2>&1 && grep -q "to start at"
   { fail "dry run --cells 1,3"; cat "$tmp/dry13.log"; }
 grep -q '^#SBATCH --array=0-1%2$' "$script" || fail "--cells 1,3 array line: $(grep array "$script")"
 [ "$(tr '\n' ' ' <"$out/slurm/array.cells")" = "1 3 " ] || fail "--cells 1,3 array.cells: $(cat "$out/slurm/array.cells")"
+# --cpus: the tasks ask for that many CPUs and run with as many threads; the file's stays in sweep.yaml.
+"$ndrl" sweep "$tmp/tiny.yaml" --launcher slurm --out "$out" --cpus 3 --dry-run >"$tmp/dry-cpus.log" 2>&1 ||
+  { fail "dry run --cpus 3"; cat "$tmp/dry-cpus.log"; }
+grep -q '^#SBATCH --cpus-per-task=3$' "$script" && grep -q 'SLURM_CPUS_PER_TASK:-3' "$script" ||
+  fail "--cpus 3: $(grep -i cpus "$script")"
+grep -q "cpus: 1$" "$out/sweep.yaml" || fail "--cpus 3 changed sweep.yaml: $(grep cpus "$out/sweep.yaml")"
 
 # The array is submitted held: this sbatch (Slurm 22.05) reads no SBATCH_HOLD, so an `sbatch`
 # first on ndrl's PATH adds --hold to the real one. Until `scontrol release` the job stays
