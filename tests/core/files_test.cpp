@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <vector>
 
@@ -114,6 +115,44 @@ TEST_F(RunDirTest, OlderConfigResumesWhenNewKeysHoldTheirDefaults) {
   } catch (const BadInput& e) {
     EXPECT_NE(std::string(e.what()).find("holds another config"), std::string::npos) << e.what();
   }
+}
+
+TEST(CpuDescription, NamesTheFirstProcessorsModelFamilyAndModel) {
+  const std::string two_processors =
+      "processor\t: 0\nvendor_id\t: AuthenticAMD\ncpu family\t: 26\nmodel\t\t: 2\nmodel name\t: AMD EPYC\n"
+      "flags\t\t: fpu avx512f\n\nprocessor\t: 1\ncpu family\t: 25\nmodel\t\t: 17\nmodel name\t: Other\n\n";
+  EXPECT_EQ(cpu_description(two_processors), "AMD EPYC (family 26 model 2)");
+  EXPECT_EQ(cpu_description("\nprocessor : 0\nmodel name : Some CPU\n"), "Some CPU");
+  // An arm64 /proc/cpuinfo names neither.
+  EXPECT_EQ(cpu_description("processor\t: 0\nBogoMIPS\t: 50.00\nCPU part\t: 0xd0c\n"), "unknown");
+  EXPECT_EQ(cpu_description(""), "unknown");
+}
+
+// Every start appends one row naming the build and the machine; a file of the builds before the
+// cpu column keeps its rows, with an empty cpu cell.
+TEST_F(RunDirTest, ProvenanceGetsARowPerStartWithTheCpu) {
+  const fs::path file = dir_ / "run" / "provenance.csv";
+  RunDir::open(dir_ / "run", "seed: 1\n");
+  const std::string first = read_file(file);
+  const std::string header = std::string(kProvenanceHeader) + "\n";
+  ASSERT_EQ(first.rfind(header, 0), 0u) << first;
+  const std::string row = first.substr(header.size());
+  EXPECT_EQ(std::count(row.begin(), row.end(), ','), 7) << row;
+  EXPECT_EQ(std::count(first.begin(), first.end(), '\n'), 2) << first;
+  const std::string cpu = row.substr(row.rfind(',') + 1);
+  EXPECT_NE(cpu, "\n");
+  EXPECT_NE(cpu, "unknown\n") << "this Linux machine's /proc/cpuinfo names its CPU";
+
+  const std::string old_rows = "2026-12-18T18:09:43Z,c3e8b2a7fd9a,oneDNN 2.6.3 (AVX-512 kernels),AVX512,1,vm,13598\n"
+                               "2026-12-18T18:23:20Z,080dad431076,oneDNN 2.6.3 (AVX-512 kernels),AVX512,1,vm,19522\n";
+  write_file_atomic(file, "started_utc,commit,gemm_backend,cpu_kernels,threads,host,pid\n" + old_rows);
+  RunDir::open(dir_ / "run", "seed: 1\n");
+  const std::string upgraded = read_file(file);
+  const std::string want_start = header +
+                                 "2026-12-18T18:09:43Z,c3e8b2a7fd9a,oneDNN 2.6.3 (AVX-512 kernels),AVX512,1,vm,13598,\n"
+                                 "2026-12-18T18:23:20Z,080dad431076,oneDNN 2.6.3 (AVX-512 kernels),AVX512,1,vm,19522,\n";
+  ASSERT_EQ(upgraded.rfind(want_start, 0), 0u) << upgraded;
+  EXPECT_EQ(upgraded.substr(want_start.size()).substr(upgraded.substr(want_start.size()).rfind(',') + 1), cpu);
 }
 
 TEST(DataPath, FindsShippedAssetsFromTheExecutable) {

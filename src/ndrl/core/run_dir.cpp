@@ -24,15 +24,42 @@ Provenance& process_provenance() {
   return provenance;
 }
 
+const std::string& this_cpu() {
+  static const std::string cpu = [] {
+    try {
+      return cpu_description(read_file("/proc/cpuinfo"));
+    } catch (const std::exception&) {
+      return std::string("unknown");
+    }
+  }();
+  return cpu;
+}
+
+// The file's text with this build's header: a file of the builds before the cpu column gets an
+// empty cpu cell in each earlier row.
+std::string with_current_header(const std::string& text) {
+  static const std::string before_cpu = "started_utc,commit,gemm_backend,cpu_kernels,threads,host,pid";
+  if (text.rfind(before_cpu + "\n", 0) != 0) return text;
+  std::string out = std::string(kProvenanceHeader) + "\n";
+  std::size_t pos = before_cpu.size() + 1;
+  while (pos < text.size()) {
+    const std::size_t end = text.find('\n', pos);
+    const std::size_t stop = end == std::string::npos ? text.size() : end;
+    out += text.substr(pos, stop - pos) + ",\n";
+    pos = stop + 1;
+  }
+  return out;
+}
+
 void append_provenance(const fs::path& file) {
   const Provenance& p = process_provenance();
-  std::string text = fs::exists(file) ? read_file(file) : "started_utc,commit,gemm_backend,cpu_kernels,threads,host,pid\n";
+  std::string text = fs::exists(file) ? with_current_header(read_file(file)) : std::string(kProvenanceHeader) + "\n";
   char when[32];
   const std::time_t now = std::time(nullptr);
   std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   char host[256] = {};
   if (::gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "unknown");
-  text += csv_row(when, p.commit, p.gemm, p.cpu_kernels, p.threads, host, ::getpid());
+  text += csv_row(when, p.commit, p.gemm, p.cpu_kernels, p.threads, host, ::getpid(), this_cpu());
   write_file_atomic(file, text);
 }
 
@@ -154,5 +181,36 @@ RunDir RunDir::open(const fs::path& path, const std::string& resolved_config_yam
 }
 
 void set_provenance(Provenance provenance) { process_provenance() = std::move(provenance); }
+
+std::string cpu_description(const std::string& cpuinfo_text) {
+  // The first processor's block ends at the first empty line.
+  std::map<std::string, std::string> fields;
+  std::size_t pos = 0;
+  while (pos < cpuinfo_text.size()) {
+    const std::size_t end = cpuinfo_text.find('\n', pos);
+    const std::string line = cpuinfo_text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    pos = end == std::string::npos ? cpuinfo_text.size() : end + 1;
+    const auto trim = [](std::string t) {
+      const auto b = t.find_first_not_of(" \t"), e = t.find_last_not_of(" \t");
+      return b == std::string::npos ? std::string() : t.substr(b, e - b + 1);
+    };
+    if (trim(line).empty()) {
+      if (!fields.empty()) break;
+      continue;
+    }
+    const std::size_t colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    fields.emplace(trim(line.substr(0, colon)), trim(line.substr(colon + 1)));
+  }
+  const auto get = [&](const std::string& key) {
+    const auto it = fields.find(key);
+    return it == fields.end() ? std::string() : it->second;
+  };
+  const std::string name = get("model name"), family = get("cpu family"), model = get("model");
+  if (name.empty() && family.empty()) return "unknown";
+  std::string out = name.empty() ? "unknown model name" : name;
+  if (!family.empty()) out += " (family " + family + (model.empty() ? "" : " model " + model) + ")";
+  return out;
+}
 
 }  // namespace ndrl

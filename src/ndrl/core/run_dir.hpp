@@ -19,6 +19,15 @@ struct Provenance {
 };
 void set_provenance(Provenance provenance);
 
+// The CPU as a /proc/cpuinfo text names its first processor: "model name (family F model M)", no comma in it,
+// since one model name covers CPUs of different speeds (this project's grid ran on an "AMD EPYC"
+// of family 25 model 17 and one of family 26 model 2); "unknown" when the text names none.
+// provenance.csv's cpu column, read from /proc/cpuinfo.
+std::string cpu_description(const std::string& cpuinfo_text);
+// provenance.csv's header; a file with the header of builds before the cpu column gets this one
+// and an empty cpu cell in its earlier rows when a run appends to it.
+inline constexpr const char* kProvenanceHeader = "started_utc,commit,gemm_backend,cpu_kernels,threads,host,pid,cpu";
+
 class RunDir {
  public:
   // Creates `path` (and checkpoints/) and writes config.yaml, or reopens a directory that
