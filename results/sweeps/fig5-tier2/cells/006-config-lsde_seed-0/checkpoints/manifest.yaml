@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 9
-state: state-9.pt
-models: models-9.pt
+epochs_done: 20
+state: state-20.pt
+models: models-20.pt
 model_pool: false
-phase: running
+phase: done
