@@ -205,6 +205,16 @@ class Run:
         # included), "stepping" from seconds_per_1000_steps (model training excluded).
         self.seconds = {"whole": [], "stepping": []}
         self.peak_rss_mib = None  # the run's peak resident memory (builds since 2026-12-18 log it)
+        # What computed it (provenance.csv, a row per start): the thread counts and the CPUs
+        # (builds since 2026-12-22 name the CPU); a run without the file names neither.
+        self.threads, self.cpus = set(), set()
+        path_p = os.path.join(path, "provenance.csv")
+        if os.path.exists(path_p):
+            for r in read_csv(path_p):
+                if str(r.get("threads", "")).isdigit():
+                    self.threads.add(int(r["threads"]))
+                if r.get("cpu"):
+                    self.cpus.add(r["cpu"])
         path_m = os.path.join(path, "metrics.csv")
         if os.path.exists(path_m):
             epoch_s, stepping = {}, {}
@@ -912,14 +922,28 @@ def claims_of(groups, run_dirs):
                  for a in timed for b in timed
                  if a in TIME_RANK and b in TIME_RANK and TIME_RANK[a] < TIME_RANK[b] and whole[a] >= whole[b]]
         ref = whole.get("sac")
-        claims.check(claim, not wrong,
+        # Seconds compare only between runs of one thread count (and one CPU, where the runs name it).
+        threads = {m: sorted({t for r in s.groups[m].runs for t in r.threads}) for m in timed}
+        cpus = sorted({c for m in timed for r in s.groups[m].runs for c in r.cpus})
+        counts = sorted({t for m in timed for t in threads[m]})
+        mixed = []
+        if len(counts) > 1:
+            mixed.append("threads per run " + ", ".join(
+                f"{NAMES.get(m, m)} {'/'.join(map(str, threads[m])) or 'not recorded'}" for m in timed))
+        if len(cpus) > 1:
+            mixed.append("CPUs " + "; ".join(cpus))
+        how = (f"{counts[0]} CPU thread(s) per run" if len(counts) == 1 else
+               "CPU threads per run not recorded" if not counts else "runs of different thread counts")
+        claims.check(claim, None if mixed else not wrong,
                      f"seconds per 1,000 env steps, median over the epochs after the first, whole epoch (model "
-                     f"training and evaluation included; in brackets without model training); one CPU thread per "
-                     f"run, runs sharing the machine; seeds: {s.seeds(timed)}: " +
+                     f"training and evaluation included; in brackets without model training); {how}; "
+                     f"seeds: {s.seeds(timed)}: " +
                      ", ".join(f"{NAMES.get(m, m)} {whole[m]:.1f} s" + (f" = {whole[m] / ref:.1f}x SAC" if ref else "") +
                                (f" [{stepping[m]:.1f} s]" if stepping.get(m) is not None else "")
                                for m in sorted(timed, key=lambda m: whole[m])) +
-                     (f"; out of order: {'; '.join(wrong)}" if wrong else ""))
+                     (f"; out of order: {'; '.join(wrong)}" if wrong else "") +
+                     (f"; not comparable: {'; '.join(mixed)}" if mixed else ""),
+                     undecided="undecided (runs of different thread counts or CPUs)")
 
     # §10: MBPO's memory against the other methods of its setting (peak resident memory)
     for name in names:

@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 6
-state: state-6.pt
-models: models-6.pt
+epochs_done: 20
+state: state-20.pt
+models: models-20.pt
 model_pool: false
-phase: running
+phase: done
