@@ -45,6 +45,9 @@ CURVES = {
 SECONDS = {("hopper", "sac"): 10, ("hopper", "ode"): 20, ("hopper", "lsde"): 30, ("hopper", "sde"): 40,
            ("hopper", "mbpo"): 180, ("walker2d", "sac"): 10, ("walker2d", "lsde"): 5, ("walker2d", "mbpo"): 60}
 # peak resident memory (MiB) at the last epoch; hopper's runs of the other methods record none
+# LibTorch threads each run's provenance.csv records (1 unless named): seconds of runs with
+# different thread counts do not compare, so hopper no-pos's wall-time claim is undecided.
+THREADS = {("hopper-no-pos", "lsde"): 2}
 PEAK_RSS = {("hopper-no-pos", "mbpo"): 3000.0, ("hopper-no-pos", "sac"): 500.0, ("hopper-no-pos", "sde"): 1000.0,
             ("hopper-no-pos", "lsde"): 1200.0, ("walker2d", "mbpo"): 1500.0, ("walker2d", "lsde"): 900.0,
             ("hopper", "mbpo"): 2000.0}
@@ -96,6 +99,8 @@ EXPECTED = {
     # MBPO's final 45 is below the best first evaluation (L-SDE's 210)
     "hopper no-pos: MBPO fails completely": ("holds", ["MBPO 150 at 5,000 and 45 at 20,000", "best first evaluation 210 (L-SDE)"]),
     "hopper no-pos: L-SDE's predicted observations match": ("undecided (lower at some fractions only)", []),
+    "hopper no-pos: wall time": ("undecided (runs of different thread counts or CPUs)",
+                                 ["runs of different thread counts", "not comparable: threads per run", "L-SDE 2"]),
     "hopper no-vel: L-SDE is the best-performing method": ("not measured", ["no L-SDE run on hopper no-vel"]),
     "hopper no-vel: MBPO fails completely": ("not measured", ["no MBPO run on hopper no-vel"]),
     "every run evaluates once per epoch": ("holds", ["34 of 34 runs"]),  # the finished cells
@@ -192,6 +197,9 @@ def make_run(path, folder, method, seed, curve):
         metrics += "".join(f"{s},time,peak_rss_mib,{PEAK_RSS[(folder, method)] * (i + 1) / len(curve)}\n"
                            for i, s in enumerate(STEPS[:len(curve)]))  # the peak grows to its value
     write(os.path.join(path, "metrics.csv"), metrics)
+    write(os.path.join(path, "provenance.csv"),
+          "started_utc,commit,gemm_backend,cpu_kernels,threads,host,pid,cpu\n"
+          f"2026-12-22T08:00:00Z,abc,oneDNN,AVX512,{THREADS.get((folder, method), 1)},host,1,Test CPU\n")
     if (folder, method) in ENERGY:
         lines = ["source,window,fraction,t,energy_distance,obs_0,obs_1,obs_2"]
         for fraction, energy in zip((0.2, 0.6, 1.0), ENERGY[(folder, method)]):
