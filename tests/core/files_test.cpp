@@ -128,20 +128,39 @@ TEST(CpuDescription, NamesTheFirstProcessorsModelFamilyAndModel) {
   EXPECT_EQ(cpu_description(""), "unknown");
 }
 
-// Every start appends one row naming the build and the machine; a file of the builds before the
-// cpu column keeps its rows, with an empty cpu cell.
-TEST_F(RunDirTest, ProvenanceGetsARowPerStartWithTheCpu) {
+// Every start appends one row naming the build, the machine and whether it went on from an
+// earlier start's checkpoints; a file of the builds before the cpu or the resumed column keeps
+// its rows, with an empty cell for each column they lack.
+TEST_F(RunDirTest, ProvenanceGetsARowPerStartWithTheCpuAndWhetherItResumed) {
   const fs::path file = dir_ / "run" / "provenance.csv";
+  const auto last_cell = [](const std::string& text, int from_end) {
+    std::string row = text.substr(0, text.size() - 1);
+    row = row.substr(row.rfind('\n') + 1);
+    for (int i = 0; i < from_end; ++i) row = row.substr(0, row.rfind(','));
+    return row.substr(row.rfind(',') + 1);
+  };
   RunDir::open(dir_ / "run", "seed: 1\n");
   const std::string first = read_file(file);
   const std::string header = std::string(kProvenanceHeader) + "\n";
   ASSERT_EQ(first.rfind(header, 0), 0u) << first;
+  ASSERT_EQ(header, "started_utc,commit,gemm_backend,cpu_kernels,threads,host,pid,cpu,resumed\n");
   const std::string row = first.substr(header.size());
-  EXPECT_EQ(std::count(row.begin(), row.end(), ','), 7) << row;
+  EXPECT_EQ(std::count(row.begin(), row.end(), ','), 8) << row;
   EXPECT_EQ(std::count(first.begin(), first.end(), '\n'), 2) << first;
-  const std::string cpu = row.substr(row.rfind(',') + 1);
-  EXPECT_NE(cpu, "\n");
-  EXPECT_NE(cpu, "unknown\n") << "this Linux machine's /proc/cpuinfo names its CPU";
+  const std::string cpu = last_cell(first, 1);
+  EXPECT_NE(cpu, "");
+  EXPECT_NE(cpu, "unknown") << "this Linux machine's /proc/cpuinfo names its CPU";
+  EXPECT_EQ(last_cell(first, 0), "no") << "a new directory has nothing to go on from";
+
+  // Reopened without checkpoints (the machine that held them is gone): it begins anew.
+  RunDir::open(dir_ / "run", "seed: 1\n");
+  EXPECT_EQ(last_cell(read_file(file), 0), "no");
+  // With a checkpoint of the earlier start it goes on from there.
+  write_file_atomic(dir_ / "run" / "checkpoints" / "manifest.yaml", "epochs_done: 3\n");
+  RunDir::open(dir_ / "run", "seed: 1\n");
+  const std::string third = read_file(file);
+  EXPECT_EQ(std::count(third.begin(), third.end(), '\n'), 4) << third;
+  EXPECT_EQ(last_cell(third, 0), "yes");
 
   const std::string old_rows = "2026-12-18T18:09:43Z,c3e8b2a7fd9a,oneDNN 2.6.3 (AVX-512 kernels),AVX512,1,vm,13598\n"
                                "2026-12-18T18:23:20Z,080dad431076,oneDNN 2.6.3 (AVX-512 kernels),AVX512,1,vm,19522\n";
@@ -149,10 +168,20 @@ TEST_F(RunDirTest, ProvenanceGetsARowPerStartWithTheCpu) {
   RunDir::open(dir_ / "run", "seed: 1\n");
   const std::string upgraded = read_file(file);
   const std::string want_start = header +
-                                 "2026-12-18T18:09:43Z,c3e8b2a7fd9a,oneDNN 2.6.3 (AVX-512 kernels),AVX512,1,vm,13598,\n"
-                                 "2026-12-18T18:23:20Z,080dad431076,oneDNN 2.6.3 (AVX-512 kernels),AVX512,1,vm,19522,\n";
+                                 "2026-12-18T18:09:43Z,c3e8b2a7fd9a,oneDNN 2.6.3 (AVX-512 kernels),AVX512,1,vm,13598,,\n"
+                                 "2026-12-18T18:23:20Z,080dad431076,oneDNN 2.6.3 (AVX-512 kernels),AVX512,1,vm,19522,,\n";
   ASSERT_EQ(upgraded.rfind(want_start, 0), 0u) << upgraded;
-  EXPECT_EQ(upgraded.substr(want_start.size()).substr(upgraded.substr(want_start.size()).rfind(',') + 1), cpu);
+  EXPECT_EQ(last_cell(upgraded, 1), cpu);
+  EXPECT_EQ(last_cell(upgraded, 0), "yes");
+
+  const std::string cpu_rows = "2026-12-22T08:53:58Z,ea270800b17e,oneDNN 2.6.3 (AVX-512 kernels),AVX512,2,vm,12553,AMD EPYC\n";
+  write_file_atomic(file, "started_utc,commit,gemm_backend,cpu_kernels,threads,host,pid,cpu\n" + cpu_rows);
+  RunDir::open(dir_ / "run", "seed: 1\n");
+  const std::string upgraded_cpu = read_file(file);
+  ASSERT_EQ(upgraded_cpu.rfind(header + "2026-12-22T08:53:58Z,ea270800b17e,oneDNN 2.6.3 (AVX-512 kernels),AVX512,2,vm,12553,AMD EPYC,\n", 0),
+            0u)
+      << upgraded_cpu;
+  EXPECT_EQ(std::count(upgraded_cpu.begin(), upgraded_cpu.end(), '\n'), 3) << upgraded_cpu;
 }
 
 TEST(DataPath, FindsShippedAssetsFromTheExecutable) {

@@ -48,6 +48,14 @@ SECONDS = {("hopper", "sac"): 10, ("hopper", "ode"): 20, ("hopper", "lsde"): 30,
 # LibTorch threads each run's provenance.csv records (1 unless named): seconds of runs with
 # different thread counts do not compare, so hopper no-pos's wall-time claim is undecided.
 THREADS = {("hopper-no-pos", "lsde"): 2}
+# Runs of several starts: (threads, resumed) per provenance.csv row. Only the starts from the last
+# one that began anew count: walker2d L-SDE's first start (2 threads) was lost (its second began
+# from nothing), so walker2d's times still compare; hopper no-pos L-SDE's 1-thread start was lost
+# and its 2-thread one resumed once. Hopper N-ODE's file is of a build before the resumed column:
+# its log.txt tells the starts (two start lines, no resume), so its 2-thread first start is lost too.
+STARTS = {("walker2d", "lsde"): [(2, "no"), (1, "no")],
+          ("hopper-no-pos", "lsde"): [(1, "no"), (2, "no"), (2, "yes")],
+          ("hopper", "ode"): [(2, None), (1, None)]}
 PEAK_RSS = {("hopper-no-pos", "mbpo"): 3000.0, ("hopper-no-pos", "sac"): 500.0, ("hopper-no-pos", "sde"): 1000.0,
             ("hopper-no-pos", "lsde"): 1200.0, ("walker2d", "mbpo"): 1500.0, ("walker2d", "lsde"): 900.0,
             ("hopper", "mbpo"): 2000.0}
@@ -100,7 +108,8 @@ EXPECTED = {
     "hopper no-pos: MBPO fails completely": ("holds", ["MBPO 150 at 5,000 and 45 at 20,000", "best first evaluation 210 (L-SDE)"]),
     "hopper no-pos: L-SDE's predicted observations match": ("undecided (lower at some fractions only)", []),
     "hopper no-pos: wall time": ("undecided (runs of different thread counts or CPUs)",
-                                 ["runs of different thread counts", "not comparable: threads per run", "L-SDE 2"]),
+                                 ["runs of different thread counts",
+                                  "not comparable: threads per run SAC 1, N-SDE 1, L-SDE 2, MBPO 1"]),
     "hopper no-vel: L-SDE is the best-performing method": ("not measured", ["no L-SDE run on hopper no-vel"]),
     "hopper no-vel: MBPO fails completely": ("not measured", ["no MBPO run on hopper no-vel"]),
     "every run evaluates once per epoch": ("holds", ["34 of 34 runs"]),  # the finished cells
@@ -197,9 +206,16 @@ def make_run(path, folder, method, seed, curve):
         metrics += "".join(f"{s},time,peak_rss_mib,{PEAK_RSS[(folder, method)] * (i + 1) / len(curve)}\n"
                            for i, s in enumerate(STEPS[:len(curve)]))  # the peak grows to its value
     write(os.path.join(path, "metrics.csv"), metrics)
+    starts = STARTS.get((folder, method), [(THREADS.get((folder, method), 1), "no")])
+    legacy = any(resumed is None for _, resumed in starts)
     write(os.path.join(path, "provenance.csv"),
-          "started_utc,commit,gemm_backend,cpu_kernels,threads,host,pid,cpu\n"
-          f"2026-12-22T08:00:00Z,abc,oneDNN,AVX512,{THREADS.get((folder, method), 1)},host,1,Test CPU\n")
+          "started_utc,commit,gemm_backend,cpu_kernels,threads,host,pid,cpu" + ("" if legacy else ",resumed") + "\n" +
+          "".join(f"2026-12-22T0{i}:00:00Z,abc,oneDNN,AVX512,{threads},host,1,Test CPU" +
+                  ("" if legacy else f",{resumed}") + "\n" for i, (threads, resumed) in enumerate(starts)))
+    if legacy:
+        write(os.path.join(path, "log.txt"), "".join(
+            f"[2026-12-22 0{i}:00:00.000] info mujoco-planning: {base} on {ENV[folder]} (seed {seed}, 4 epochs of "
+            f"5000 steps) into {path}\n[2026-12-22 0{i}:00:01.000] info epoch 0/4\n" for i in range(len(starts))))
     if (folder, method) in ENERGY:
         lines = ["source,window,fraction,t,energy_distance,obs_0,obs_1,obs_2"]
         for fraction, energy in zip((0.2, 0.6, 1.0), ENERGY[(folder, method)]):

@@ -206,11 +206,12 @@ class Run:
         self.seconds = {"whole": [], "stepping": []}
         self.peak_rss_mib = None  # the run's peak resident memory (builds since 2026-12-18 log it)
         # What computed it (provenance.csv, a row per start): the thread counts and the CPUs
-        # (builds since 2026-12-22 name the CPU); a run without the file names neither.
+        # (builds since 2026-12-22 name the CPU) of the starts whose work its files hold; a run
+        # without the file names neither.
         self.threads, self.cpus = set(), set()
         path_p = os.path.join(path, "provenance.csv")
         if os.path.exists(path_p):
-            for r in read_csv(path_p):
+            for r in surviving_starts(read_csv(path_p), os.path.join(path, "log.txt")):
                 if str(r.get("threads", "")).isdigit():
                     self.threads.add(int(r["threads"]))
                 if r.get("cpu"):
@@ -236,6 +237,27 @@ class Run:
     def energy(self):
         """fraction of the window -> energy distance between predicted and real observations."""
         return {float(r["fraction"]): float(r["energy_distance"]) for r in self.predictions or []}
+
+
+def surviving_starts(rows, log_path):
+    """The rows of provenance.csv whose starts computed the run's files: from the last start
+    that began from nothing on (a start that found no checkpoints, e.g. on a machine that did not
+    keep them, replaces the numbers of the starts before it). The `resumed` column says so; rows
+    of builds before it (empty) are told from log.txt when it has one start line per row: a start
+    went on from a checkpoint when the loop logged "resuming after epoch" before the next start."""
+    flags = [str(r.get("resumed") or "") for r in rows]
+    if "" in flags and os.path.exists(log_path):
+        starts = []
+        with open(log_path, errors="replace") as f:
+            for line in f:
+                if " info mujoco-planning: " in line and " into " in line:
+                    starts.append("no")
+                elif " resuming after epoch " in line and starts:
+                    starts[-1] = "yes"
+        if len(starts) == len(rows):
+            flags = [f or s for f, s in zip(flags, starts)]
+    fresh = [i for i, f in enumerate(flags) if f == "no"]
+    return rows[fresh[-1]:] if fresh else rows
 
 
 def sweep_dir_of(run_dir):

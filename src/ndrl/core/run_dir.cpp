@@ -35,23 +35,40 @@ const std::string& this_cpu() {
   return cpu;
 }
 
-// The file's text with this build's header: a file of the builds before the cpu column gets an
-// empty cpu cell in each earlier row.
+// The file's text with this build's header: a file of the builds before the cpu or the resumed
+// column gets an empty cell for each column it lacks in each earlier row.
 std::string with_current_header(const std::string& text) {
   static const std::string before_cpu = "started_utc,commit,gemm_backend,cpu_kernels,threads,host,pid";
-  if (text.rfind(before_cpu + "\n", 0) != 0) return text;
+  static const std::string before_resumed = before_cpu + ",cpu";
+  std::string old_header, cells;
+  if (text.rfind(before_cpu + "\n", 0) == 0) {
+    old_header = before_cpu, cells = ",,";
+  } else if (text.rfind(before_resumed + "\n", 0) == 0) {
+    old_header = before_resumed, cells = ",";
+  } else {
+    return text;
+  }
   std::string out = std::string(kProvenanceHeader) + "\n";
-  std::size_t pos = before_cpu.size() + 1;
+  std::size_t pos = old_header.size() + 1;
   while (pos < text.size()) {
     const std::size_t end = text.find('\n', pos);
     const std::size_t stop = end == std::string::npos ? text.size() : end;
-    out += text.substr(pos, stop - pos) + ",\n";
+    out += text.substr(pos, stop - pos) + cells + "\n";
     pos = stop + 1;
   }
   return out;
 }
 
-void append_provenance(const fs::path& file) {
+// Whether `checkpoints` holds a file an earlier start left (the run goes on from it).
+bool holds_checkpoints(const fs::path& checkpoints) {
+  std::error_code ec;
+  if (!fs::is_directory(checkpoints, ec)) return false;
+  for (const auto& entry : fs::directory_iterator(checkpoints, ec))
+    if (entry.is_regular_file(ec)) return true;
+  return false;
+}
+
+void append_provenance(const fs::path& file, bool resumed) {
   const Provenance& p = process_provenance();
   std::string text = fs::exists(file) ? with_current_header(read_file(file)) : std::string(kProvenanceHeader) + "\n";
   char when[32];
@@ -59,7 +76,7 @@ void append_provenance(const fs::path& file) {
   std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   char host[256] = {};
   if (::gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "unknown");
-  text += csv_row(when, p.commit, p.gemm, p.cpu_kernels, p.threads, host, ::getpid(), this_cpu());
+  text += csv_row(when, p.commit, p.gemm, p.cpu_kernels, p.threads, host, ::getpid(), this_cpu(), resumed ? "yes" : "no");
   write_file_atomic(file, text);
 }
 
@@ -170,8 +187,9 @@ RunDir RunDir::open(const fs::path& path, const std::string& resolved_config_yam
   } else {
     write_file_atomic(config, resolved_config_yaml);
   }
+  const bool resumed = holds_checkpoints(dir.checkpoints());
   fs::create_directories(dir.checkpoints());
-  append_provenance(dir.file("provenance.csv"));
+  append_provenance(dir.file("provenance.csv"), resumed);
   undo.armed = false;
   if (!dir.session_->begun) {
     progress::begin_run(path, resolved_config_yaml);

@@ -24,9 +24,12 @@ void set_provenance(Provenance provenance);
 // of family 25 model 17 and one of family 26 model 2); "unknown" when the text names none.
 // provenance.csv's cpu column, read from /proc/cpuinfo.
 std::string cpu_description(const std::string& cpuinfo_text);
-// provenance.csv's header; a file with the header of builds before the cpu column gets this one
-// and an empty cpu cell in its earlier rows when a run appends to it.
-inline constexpr const char* kProvenanceHeader = "started_utc,commit,gemm_backend,cpu_kernels,threads,host,pid,cpu";
+// provenance.csv's header. `resumed`: "yes" when the start found checkpoints of an earlier one
+// and goes on from them, "no" when it began from nothing (the numbers of earlier starts, if any,
+// are then replaced), so the rows from the last "no" on are the starts whose work the run holds.
+// A file with the header of builds before the cpu or resumed column gets this one and an empty
+// cell for each missing column in its earlier rows when a run appends to it.
+inline constexpr const char* kProvenanceHeader = "started_utc,commit,gemm_backend,cpu_kernels,threads,host,pid,cpu,resumed";
 
 class RunDir {
  public:
