@@ -1,0 +1,19 @@
+# What this run's process last said of itself; `ndrl status DIR` reads it.
+experiment: mujoco-planning
+config: /root/.local/state/ndrl/sweeps/fig5-tier3/configs/hopper-no-vel/sde.yaml
+seed: 0
+state: finished
+pid: 27142
+host: vm
+started_utc: 2026-12-22T10:36:08Z
+updated_utc: 2026-12-22T11:26:29Z
+updated_unix: 1797938789
+run_unit: epoch
+run_total: 20
+run_done: 20
+run_rate_per_s: 0.0067025097583669792
+run_eta_s: 0
+run_eta_estimate: false
+env_steps: 100000
+last_eval_return: 1279.9032454613186
+last_eval_env_steps: 100000
