@@ -1,0 +1,19 @@
+# What this run's process last said of itself; `ndrl status DIR` reads it.
+experiment: mujoco-planning
+config: /root/.local/state/ndrl/sweeps/fig5-tier3/configs/hopper-no-vel/sde.yaml
+seed: 1
+state: finished
+pid: 31694
+host: vm
+started_utc: 2026-12-22T11:26:31Z
+updated_utc: 2026-12-22T12:06:42Z
+updated_unix: 1797941202
+run_unit: epoch
+run_total: 20
+run_done: 20
+run_rate_per_s: 0.0084119494138352735
+run_eta_s: 0
+run_eta_estimate: false
+env_steps: 100000
+last_eval_return: 873.50281670372181
+last_eval_env_steps: 100000
