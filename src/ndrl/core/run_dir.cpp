@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <exception>
@@ -35,21 +36,17 @@ const std::string& this_cpu() {
   return cpu;
 }
 
-// The file's text with this build's header: a file of the builds before the cpu or the resumed
-// column gets an empty cell for each column it lacks in each earlier row.
+// The file's text with this build's header: a file of an older build, whose header is a shorter
+// prefix of this one (before the cpu or the resumed column), gets an empty cell for each column it
+// lacks in each earlier row.
 std::string with_current_header(const std::string& text) {
-  static const std::string before_cpu = "started_utc,commit,gemm_backend,cpu_kernels,threads,host,pid";
-  static const std::string before_resumed = before_cpu + ",cpu";
-  std::string old_header, cells;
-  if (text.rfind(before_cpu + "\n", 0) == 0) {
-    old_header = before_cpu, cells = ",,";
-  } else if (text.rfind(before_resumed + "\n", 0) == 0) {
-    old_header = before_resumed, cells = ",";
-  } else {
+  const std::string current = kProvenanceHeader;
+  const std::size_t eol = text.find('\n');
+  if (eol == std::string::npos || eol >= current.size() || current.compare(0, eol + 1, text.substr(0, eol) + ",") != 0)
     return text;
-  }
-  std::string out = std::string(kProvenanceHeader) + "\n";
-  std::size_t pos = old_header.size() + 1;
+  const std::string cells(static_cast<std::size_t>(std::count(current.begin() + static_cast<std::ptrdiff_t>(eol), current.end(), ',')), ',');
+  std::string out = current + "\n";
+  std::size_t pos = eol + 1;
   while (pos < text.size()) {
     const std::size_t end = text.find('\n', pos);
     const std::size_t stop = end == std::string::npos ? text.size() : end;
