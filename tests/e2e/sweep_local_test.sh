@@ -326,7 +326,7 @@ else
 fi
 
 # scripts/fig5-grid refuses what it cannot run, with exit status 2 and the value named.
-for args in "" "run" "run /no/such/ndrl" "run $ndrl 1m" "run $ndrl 0 0" "run $ndrl 0 2x" "run $ndrl 0 1 x" "launch" "plot" "plot /no/such/ndrl"; do
+for args in "" "run" "run /no/such/ndrl" "run $ndrl 1m" "run $ndrl 0 0" "run $ndrl 0 2x" "run $ndrl 0 1 x" "run $ndrl 0 1 5:1" "run $ndrl 0 1 3:" "run $ndrl 0 1 3:4,,5" "run $ndrl 0 1 3:4 3:x" "launch" "plot" "plot /no/such/ndrl"; do
   # shellcheck disable=SC2086
   "$root/scripts/fig5-grid" $args >"$tmp/grid.log" 2>&1
   rc=$?
@@ -338,6 +338,22 @@ done
   fail "fig5-grid run with a bad delay does not name it"
 "$root/scripts/fig5-grid" run "$ndrl" 0 0 2>&1 | grep -q "CPUS = 0: must be a whole number of CPUs, 1 or more" ||
   fail "fig5-grid run with 0 CPUs does not name it"
+"$root/scripts/fig5-grid" run "$ndrl" 0 1 3:4 3:x 2>&1 | grep -q "T:CELLS = 3:x: must be a tier 1-4" ||
+  fail "fig5-grid run with a bad T:CELLS does not name it"
+# fig5-grid run NDRL DELAY CPUS T:CELLS...: the listed cells first, one `ndrl sweep` each in the order
+# given, then every tier whole. A stand-in NDRL records its arguments (the launcher runs a copy of it).
+fake="$tmp/fake-ndrl" calls="$tmp/fake-ndrl.calls"
+printf '#!/bin/sh\necho "$*" >>"%s"\n' "$calls" >"$fake" && chmod +x "$fake"
+mkdir -p "$tmp/order-live" "$tmp/order-published"
+NDRL_LIVE_DIR="$tmp/order-live" NDRL_PUBLISHED_DIR="$tmp/order-published" \
+  "$root/scripts/fig5-grid" run "$fake" 0 2 3:12,4-5 1:7 >"$tmp/grid.log" 2>&1 || fail "fig5-grid run with T:CELLS: $(cat "$tmp/grid.log")"
+want=$(for c in "3 12" "3 4-5" "1 7"; do
+  set -- $c
+  echo "sweep configs/sweeps/fig5-tier$1.yaml --out $tmp/order-live/fig5-tier$1 --jobs 1 --cpus 2 --cells $2"
+done; for t in 1 2 3 4; do
+  echo "sweep configs/sweeps/fig5-tier$t.yaml --out $tmp/order-live/fig5-tier$t --jobs 1 --cpus 2"
+done)
+[ "$(cat "$calls" 2>/dev/null)" = "$want" ] || fail "fig5-grid run T:CELLS ran, in order: $(cat "$calls" 2>/dev/null)"
 "$root/scripts/fig5-grid" status /no/such/ndrl >"$tmp/grid.log" 2>&1
 [ $? -eq 2 ] || fail "fig5-grid status with a missing binary did not exit 2: $(cat "$tmp/grid.log")"
 
