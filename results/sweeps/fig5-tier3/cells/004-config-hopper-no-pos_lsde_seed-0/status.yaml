@@ -1,0 +1,19 @@
+# What this run's process last said of itself; `ndrl status DIR` reads it.
+experiment: mujoco-planning
+config: /root/.local/state/ndrl/sweeps/fig5-tier3/configs/hopper-no-pos/lsde.yaml
+seed: 0
+state: finished
+pid: 12774
+host: vm
+started_utc: 2026-12-22T12:40:08Z
+updated_utc: 2026-12-22T14:05:52Z
+updated_unix: 1797948352
+run_unit: epoch
+run_total: 20
+run_done: 20
+run_rate_per_s: 0.0037123681593161082
+run_eta_s: 0
+run_eta_estimate: false
+env_steps: 100000
+last_eval_return: 3022.2612307225686
+last_eval_env_steps: 100000
