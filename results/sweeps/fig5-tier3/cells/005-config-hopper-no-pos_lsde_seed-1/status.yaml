@@ -1,0 +1,20 @@
+# What this run's process last said of itself; `ndrl status DIR` reads it.
+experiment: mujoco-planning
+config: /root/.local/state/ndrl/sweeps/fig5-tier3/configs/hopper-no-pos/lsde.yaml
+seed: 1
+state: finished
+pid: 6365
+host: vm
+started_utc: 2026-12-24T23:07:57Z
+updated_utc: 2026-12-25T00:54:56Z
+updated_unix: 1798160096
+run_unit: epoch
+run_total: 20
+run_done: 20
+run_rate_per_s: 0.0031672606163972287
+run_eta_s: 0
+run_eta_estimate: false
+run_unit_growth_s: 5.9608434106666603
+env_steps: 100000
+last_eval_return: 733.52768337672546
+last_eval_env_steps: 100000
