@@ -34,7 +34,11 @@ awk -F, '$3 == "model_seconds" {n++; if ($4 < 0.001) bad = 1} END {exit bad || n
   fail "mbpo: model_seconds does not time the ensemble refits"
 
 # Kill and resume: the same command after SIGKILL continues from the last checkpoint.
+# provenance.csv says "resumed" only of a start that went on from a checkpoint: the uninterrupted
+# run begins beside a stray state file (an epoch killed before its manifest), which it does not
+# go on from; the killed run's second start does.
 long=("${tiny[@]}" epochs=4)
+mkdir -p "$tmp/whole/checkpoints" && echo torn >"$tmp/whole/checkpoints/state-9.pt"
 "$ndrl" run "$root/configs/mujoco/hopper/sde.yaml" --out "$tmp/whole" "${long[@]}" >"$tmp/whole.log" 2>&1 || fail "whole run"
 "$ndrl" run "$root/configs/mujoco/hopper/sde.yaml" --out "$tmp/killed" "${long[@]}" >"$tmp/killed.log" 2>&1 &
 pid=$!
@@ -48,6 +52,9 @@ grep -q "phase: done" "$tmp/killed/checkpoints/manifest.yaml" && fail "the run f
 grep -Eq "resuming after epoch [23] " "$tmp/killed/log.txt" || fail "the rerun did not resume from a mid-run checkpoint"
 cmp -s "$tmp/whole/eval.csv" "$tmp/killed/eval.csv" || { fail "resumed eval.csv differs from the uninterrupted run"; diff "$tmp/whole/eval.csv" "$tmp/killed/eval.csv" | head; }
 [ "$(grep -c ',eval,mean_return,' "$tmp/killed/metrics.csv")" -eq 4 ] || fail "resumed metrics.csv does not hold 4 evaluations"
+resumed_column() { awk -F, 'NR > 1 {printf "%s ", $NF}' "$1/provenance.csv"; }
+[ "$(resumed_column "$tmp/whole")" = "no " ] || fail "whole run's provenance resumed column: $(resumed_column "$tmp/whole"), want: no"
+[ "$(resumed_column "$tmp/killed")" = "no yes " ] || fail "killed run's provenance resumed column: $(resumed_column "$tmp/killed"), want: no yes"
 
 # All six methods on one panel, with the claims of spec §14 checked on them.
 if "$ndrl" plot "$tmp"/{sac,ode,sde,lode,lsde,mbpo} --out "$tmp/figures" >"$tmp/plot" 2>&1; then

@@ -153,7 +153,8 @@ bool run_dir_locked(const fs::path& dir) {
   return rc == 0 && l.l_type != F_UNLCK;
 }
 
-RunDir RunDir::open(const fs::path& path, const std::string& resolved_config_yaml, const Reresolve& reresolve) {
+RunDir RunDir::open(const fs::path& path, const std::string& resolved_config_yaml, const Reresolve& reresolve,
+                    const GoesOnFrom& goes_on_from) {
   RunDir dir;
   dir.path_ = path;
   const fs::path config = path / "config.yaml";
@@ -184,7 +185,7 @@ RunDir RunDir::open(const fs::path& path, const std::string& resolved_config_yam
   } else {
     write_file_atomic(config, resolved_config_yaml);
   }
-  const bool resumed = holds_checkpoints(dir.checkpoints());
+  const bool resumed = goes_on_from ? goes_on_from(dir.checkpoints()) : holds_checkpoints(dir.checkpoints());
   fs::create_directories(dir.checkpoints());
   append_provenance(dir.file("provenance.csv"), resumed);
   undo.armed = false;

@@ -41,6 +41,11 @@ class RunDir {
   // since, resumes when its text re-resolves to `resolved_config_yaml`, i.e. when the new options
   // hold their defaults. Its config.yaml is left as it is.
   using Reresolve = std::function<std::string(const std::string& existing_yaml)>;
+  // `goes_on_from`, when given, says whether the run's checkpoints/ directory holds what this
+  // run restores (provenance.csv's resumed column): an experiment that restores only a complete
+  // set of files (the MuJoCo loop's manifest.yaml) passes its own test, since a kill between
+  // writes can leave files it does not go on from. Without it, any file there counts.
+  using GoesOnFrom = std::function<bool(const std::filesystem::path& checkpoints)>;
   //
   // The directory is this process's while any copy of the RunDir lives: an open-file-description
   // lock on active.lock (released by the kernel when the process ends, however it ends), so a second
@@ -48,7 +53,7 @@ class RunDir {
   // stopped one. Its status.yaml (core/progress.hpp) says "running" from here on, and
   // "finished" when the last copy goes out of scope normally ("stopped" if an exception unwinds).
   static RunDir open(const std::filesystem::path& path, const std::string& resolved_config_yaml,
-                     const Reresolve& reresolve = {});
+                     const Reresolve& reresolve = {}, const GoesOnFrom& goes_on_from = {});
 
   const std::filesystem::path& path() const { return path_; }
   std::filesystem::path file(const std::string& name) const { return path_ / name; }

@@ -48,7 +48,7 @@ MujocoPlanningConfig resolve_mujoco_planning_config(const YAML::Node& yaml_in) {
 
 void run_mujoco_planning(const MujocoPlanningConfig& c, const std::filesystem::path& out) {
   c.validate();
-  const RunDir dir = RunDir::open(out, resolved_yaml_text(c), config_reresolver("mujoco-planning"));
+  const RunDir dir = RunDir::open(out, resolved_yaml_text(c), config_reresolver("mujoco-planning"), loop::holds_manifest);
   const Activity in_run(out.string());  // for the message of an interrupt
   log_to_file(dir.file("log.txt"));
   if (c.threads != "auto") configure_runtime(resolve_threads(c.threads));

@@ -149,9 +149,11 @@ void save_checkpoint(RunState& s, const RunDir& dir) {
     for (const char* what : {"state", "models"}) std::filesystem::remove(steps.file(step_name(what, old)));
 }
 
+bool holds_manifest(const std::filesystem::path& checkpoints) { return std::filesystem::exists(checkpoints / "manifest.yaml"); }
+
 bool restore_checkpoint(RunState& s, const RunDir& dir) {
   const auto manifest = dir.checkpoints() / "manifest.yaml";
-  if (!std::filesystem::exists(manifest)) return false;
+  if (!holds_manifest(dir.checkpoints())) return false;
   const nn::ResumeDir steps(dir.checkpoints());
   const std::string start_over = "; remove " + dir.checkpoints().string() + " to start the run over";
   const YAML::Node m = load_yaml_file(manifest);

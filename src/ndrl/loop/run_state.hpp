@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -149,5 +150,8 @@ void save_checkpoint(RunState& state, const RunDir& dir);
 // format and the earlier one, whose counters were one positional tensor; a damaged manifest or
 // checkpoint is BadInput naming it and saying to remove the checkpoints to start over.
 bool restore_checkpoint(RunState& state, const RunDir& dir);
+// Whether `checkpoints` holds a manifest that restore_checkpoint goes on from (RunDir::open's
+// goes_on_from: the state and model files of an epoch killed before its manifest do not count).
+bool holds_manifest(const std::filesystem::path& checkpoints);
 
 }  // namespace ndrl::loop
