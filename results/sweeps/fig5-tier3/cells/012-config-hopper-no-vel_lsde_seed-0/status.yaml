@@ -1,0 +1,19 @@
+# What this run's process last said of itself; `ndrl status DIR` reads it.
+experiment: mujoco-planning
+config: /root/.local/state/ndrl/sweeps/fig5-tier3/configs/hopper-no-vel/lsde.yaml
+seed: 0
+state: finished
+pid: 19705
+host: vm
+started_utc: 2026-12-25T01:28:21Z
+updated_utc: 2026-12-25T03:41:39Z
+updated_unix: 1798170099
+run_unit: epoch
+run_total: 20
+run_done: 20
+run_rate_per_s: 0.002247058476731712
+run_eta_s: 0
+run_eta_estimate: false
+env_steps: 100000
+last_eval_return: 888.62805487773585
+last_eval_env_steps: 100000
