@@ -1,0 +1,19 @@
+# What this run's process last said of itself; `ndrl status DIR` reads it.
+experiment: mujoco-planning
+config: /root/.local/state/ndrl/sweeps/fig5-tier3/configs/hopper-no-vel/lsde.yaml
+seed: 1
+state: finished
+pid: 12643
+host: vm
+started_utc: 2026-12-25T04:05:22Z
+updated_utc: 2026-12-25T06:08:15Z
+updated_unix: 1798178895
+run_unit: epoch
+run_total: 20
+run_done: 20
+run_rate_per_s: 0.0027891953576006405
+run_eta_s: 0
+run_eta_estimate: false
+env_steps: 100000
+last_eval_return: 2001.9943979324248
+last_eval_env_steps: 100000
