@@ -62,6 +62,26 @@ TEST(ReplayBuffer, PushBatchWrapsAndResizedKeepsTheNewestInOrder) {
   EXPECT_FLOAT_EQ(grown.rows({0}).obs.item<float>(), 3.0f);
 }
 
+// resized copies in blocks of 65,536 rows: a wrapped ring of 200,000 keeps every row, in order,
+// across the block boundaries, growing and shrinking.
+TEST(ReplayBuffer, ResizedKeepsOrderAcrossItsCopyBlocks) {
+  const ReplayBuffer b = filled(200000, 300000, 1, 1);  // 100,000..299,999 remain, wrapped
+  const auto all_rows = [](const ReplayBuffer& r) {
+    std::vector<std::int64_t> pos(static_cast<std::size_t>(r.size()));
+    for (std::size_t i = 0; i < pos.size(); ++i) pos[i] = static_cast<std::int64_t>(i);
+    return r.rows(pos);
+  };
+  const auto grown = b.resized(250000);
+  ASSERT_EQ(grown.size(), 200000);
+  const auto g = all_rows(grown);
+  EXPECT_TRUE(torch::equal(g.obs.squeeze(1), torch::arange(100000, 300000, torch::kFloat)));
+  EXPECT_TRUE(torch::equal(g.next_obs.squeeze(1), g.obs.squeeze(1) + 0.5));
+  EXPECT_TRUE(torch::equal(g.mask, torch::ones({200000, 1})));
+  const auto shrunk = b.resized(70000);
+  ASSERT_EQ(shrunk.size(), 70000);
+  EXPECT_TRUE(torch::equal(all_rows(shrunk).action.squeeze(1), torch::arange(230000, 300000, torch::kFloat)));
+}
+
 // Every rollout row is stored; on swimmer (never terminates) all of them go on for h steps.
 TEST(Mbpo, RolloutPushesEveryRowAndStopsTerminatedOnes) {
   for (const std::string env_name : {"swimmer-stiff", "hopper-gauss-wind"}) {
