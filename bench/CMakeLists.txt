@@ -29,3 +29,7 @@ add_executable(bench_loop loop_bench.cpp)
 target_link_libraries(bench_loop PRIVATE ndrl_torch benchmark::benchmark)
 target_precompile_headers(bench_loop REUSE_FROM ndrl_torch)
 add_dependencies(bench_loop ndrl_data)
+
+# Not a Google Benchmark: the peak memory of the model pool's resize (results/perf/pool-resize-peak-*.txt).
+add_executable(pool_resize_peak pool_resize_peak.cpp)
+target_link_libraries(pool_resize_peak PRIVATE ndrl_torch)
