@@ -2,20 +2,12 @@
 // hopper's 11 observations and 3 actions (horizon 3: 3 x 100,000 rollouts x 20 refits an epoch)
 // grown to 8,000,000 (horizon 4), as when the rollout horizon rises. Prints the process's peak
 // resident memory before and after the resize (getrusage), one LibTorch thread.
-#include <sys/resource.h>
 #include <torch/torch.h>
 
 #include <cstdio>
 
 #include "ndrl/agents/replay_buffer.hpp"
-
-namespace {
-long peak_mib() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss / 1024;
-}
-}  // namespace
+#include "ndrl/core/process.hpp"
 
 int main() {
   torch::set_num_threads(1);
@@ -25,8 +17,8 @@ int main() {
     const auto obs = torch::rand({block, 11});
     pool.push_batch(obs, torch::rand({block, 3}), torch::rand({block}), obs, torch::zeros({block}, torch::kBool));
   }
-  const long before = peak_mib();
+  const double before = ndrl::peak_rss_mib();
   const auto grown = pool.resized(8000000);
-  std::printf("rows %ld, peak before the resize %ld MiB, after %ld MiB\n", static_cast<long>(grown.size()), before,
-              peak_mib());
+  std::printf("rows %ld, peak before the resize %.0f MiB, after %.0f MiB\n", static_cast<long>(grown.size()), before,
+              ndrl::peak_rss_mib());
 }

@@ -92,9 +92,9 @@ ReplayBuffer ReplayBuffer::resized(std::int64_t capacity) const {
   // Copied a block of rows at a time, so that the peak is the two buffers and one block, not a
   // third full copy: MBPO's model pool grows with the rollout horizon to tens of millions of rows.
   constexpr std::int64_t block = std::int64_t{1} << 16;
-  for (std::int64_t begin = oldest + size_ - keep; begin < oldest + size_; begin += block) {
-    const auto order =
-        torch::remainder(torch::arange(begin, std::min(begin + block, oldest + size_), torch::kLong), capacity_);
+  const std::int64_t end = oldest + size_;
+  for (std::int64_t begin = end - keep; begin < end; begin += block) {
+    const auto order = torch::remainder(torch::arange(begin, std::min(begin + block, end), torch::kLong), capacity_);
     const auto pick = [&](const at::Tensor& t) { return t.index_select(0, order); };
     out.push_batch(pick(obs_), pick(action_), pick(reward_), pick(next_obs_), 1.0 - pick(mask_));
   }
