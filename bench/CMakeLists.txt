@@ -33,3 +33,8 @@ add_dependencies(bench_loop ndrl_data)
 # Not a Google Benchmark: the peak memory of the model pool's resize (results/perf/pool-resize-peak-*.txt).
 add_executable(pool_resize_peak pool_resize_peak.cpp)
 target_link_libraries(pool_resize_peak PRIVATE ndrl_torch)
+
+# Not a Google Benchmark: the peak memory of a checkpoint of the model pool, streamed and held in
+# memory (results/perf/checkpoint-peak-*.txt).
+add_executable(checkpoint_peak checkpoint_peak.cpp)
+target_link_libraries(checkpoint_peak PRIVATE ndrl_torch)

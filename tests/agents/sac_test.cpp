@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 #include <set>
 
 #include "ndrl/agents/replay_buffer.hpp"
@@ -15,6 +16,7 @@
 #include "ndrl/core/error.hpp"
 #include "ndrl/core/metrics.hpp"
 #include "ndrl/envs/registry.hpp"
+#include "ndrl/nn/checkpoint.hpp"
 #include "ndrl/nn/fused.hpp"
 #include "ndrl/nn/init.hpp"
 
@@ -124,6 +126,30 @@ TEST(ReplayBuffer, CheckpointRoundTripSamplesAndOverwritesTheSame) {
   ReplayBuffer other_capacity(31, 3, 2);
   EXPECT_THROW(other_capacity.load(path), BadInput);
   fs::remove_all(path.parent_path());
+}
+
+// state() is the filled rows without a copy of them: its tensors are exactly those rows, and a
+// checkpoint of it holds the same bytes as one of copies of them (rows(), an index_select), so
+// the file is as before; in a buffer part full and in one that has wrapped.
+TEST(ReplayBuffer, StateIsTheFilledRowsAndCheckpointsAsTheirCopyWould) {
+  for (const int pushes : {12, 37}) {
+    ReplayBuffer buffer(30, 3, 2);
+    for (int i = 0; i < pushes; ++i) buffer.push({1.f * i, 2, 3}, {0.5f, -0.5f}, i, {3, 2, 1.f * i}, i % 5 == 0);
+    ASSERT_EQ(buffer.size(), std::min(pushes, 30));
+    std::vector<std::int64_t> all(static_cast<std::size_t>(buffer.size()));
+    std::iota(all.begin(), all.end(), 0);
+    const auto copies = buffer.rows(all);
+    ReplayBuffer::State view = buffer.state();
+    ReplayBuffer::State copy{copies.obs, copies.action, copies.reward, copies.next_obs, copies.mask, view.meta.clone()};
+    EXPECT_TRUE(torch::equal(view.obs, copy.obs) && torch::equal(view.action, copy.action) &&
+                torch::equal(view.reward, copy.reward) && torch::equal(view.next_obs, copy.next_obs) &&
+                torch::equal(view.mask, copy.mask))
+        << pushes << " pushes";
+    nn::Checkpoint a, b;
+    view.add_to(a, "pool");
+    copy.add_to(b, "pool");
+    EXPECT_EQ(a.to_bytes(), b.to_bytes()) << pushes << " pushes";
+  }
 }
 
 // ---- configuration and sizes ----------------------------------------------------------------

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <fstream>
+#include <ostream>
+#include <string>
 #include <vector>
 
 #include "ndrl/core/error.hpp"
@@ -45,6 +47,36 @@ TEST_F(AtomicWrite, ReplacesContentAndLeavesNoTemporaries) {
   EXPECT_EQ(read_file(file), "a,b\n3,4\n");
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(file.parent_path())) ++entries;
+  EXPECT_EQ(entries, 1);
+}
+
+// The streamed write: pieces smaller than its 1 MiB buffer, single characters, and one larger
+// than the buffer, in order, make the file byte for byte; a writer that throws (as a failing
+// serializer would) leaves the old content and no temporary.
+TEST_F(AtomicWrite, StreamedWriteKeepsEveryByteInOrderAndAThrowLeavesTheOldFile) {
+  const fs::path file = dir_ / "state.pt";
+  std::string expected;
+  for (int i = 0; i < 3000; ++i) expected += "row " + std::to_string(i) + ",";
+  std::string big(std::size_t{3} << 20, '\0');
+  for (std::size_t i = 0; i < big.size(); ++i) big[i] = static_cast<char>('a' + (i * 7919) % 26);
+  expected += big;
+  expected += "xyz";
+  write_file_atomic(file, [&](std::ostream& out) {
+    for (int i = 0; i < 3000; ++i) out << "row " << i << ",";
+    out.write(big.data(), static_cast<std::streamsize>(big.size()));
+    for (char c : std::string("xyz")) out.put(c);
+  });
+  EXPECT_EQ(read_file(file), expected);
+
+  EXPECT_THROW(write_file_atomic(file,
+                                 [&](std::ostream& out) {
+                                   out.write(big.data(), static_cast<std::streamsize>(big.size()));
+                                   throw BadInput("serializer failed");
+                                 }),
+               BadInput);
+  EXPECT_EQ(read_file(file), expected);
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_)) ++entries;
   EXPECT_EQ(entries, 1);
 }
 

@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "ndrl/core/error.hpp"
+#include "ndrl/core/files.hpp"
 #include "ndrl/nn/checkpoint.hpp"
 #include "ndrl/nn/init.hpp"
 #include "ndrl/nn/mlp.hpp"
@@ -11,6 +14,7 @@
 #include "ndrl/nn/squashed_gaussian.hpp"
 
 namespace ndrl::nn {
+namespace fs = std::filesystem;
 
 TEST(Mlp, StructureAndParameterCountMatchTheAuthorsMlp) {
   // MLP(5, 4, 100, 4): 5 -> 100 -> 100 -> 100 -> 100 -> 4 (the CartPole drift).
@@ -188,6 +192,39 @@ TEST(Checkpoint, RoundTripsModulesOptimizersAndTensorsBitForBit) {
   EXPECT_TRUE(torch::equal(a->forward(x), b->forward(x)));
 
   EXPECT_THROW(load.from_bytes(bytes.substr(0, bytes.size() / 2), "half.pt"), BadInput);
+}
+
+// save and load stream the file: the file holds exactly the bytes to_bytes() makes, load reads
+// them back as from_bytes does, and a truncated or missing file is BadInput.
+TEST(Checkpoint, SaveAndLoadStreamTheBytesToBytesMakes) {
+  at::Tensor big = torch::randn({300000, 7}), small = torch::arange(5, torch::kLong);
+  std::int64_t count = 42;
+  Checkpoint save;
+  save.add("big", big);
+  save.add("small", small);
+  save.add("count", count);
+  const auto dir = fs::temp_directory_path() / ("ndrl-ckpt-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const auto path = dir / "state.pt";
+  save.save(path);
+  EXPECT_EQ(read_file(path), save.to_bytes());
+
+  at::Tensor big_b, small_b;
+  std::int64_t count_b = 0;
+  Checkpoint load;
+  load.add("big", big_b);
+  load.add("small", small_b);
+  load.add("count", count_b);
+  load.load(path);
+  EXPECT_TRUE(torch::equal(big, big_b));
+  EXPECT_TRUE(torch::equal(small, small_b));
+  EXPECT_EQ(count_b, 42);
+
+  const std::string bytes = read_file(path);
+  write_file_atomic(path, bytes.substr(0, bytes.size() / 2));
+  EXPECT_THROW(load.load(path), BadInput);
+  EXPECT_THROW(load.load(dir / "missing.pt"), BadInput);
+  fs::remove_all(dir);
 }
 
 // The metrics a run's step saves in its checkpoint: read back bit for bit, and absent (so the

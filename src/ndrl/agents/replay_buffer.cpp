@@ -121,9 +121,14 @@ void ReplayBuffer::State::add_to(nn::Checkpoint& checkpoint, const std::string& 
 }
 
 ReplayBuffer::State ReplayBuffer::state() const {
-  return {obs_.slice(0, 0, size_).clone(),      action_.slice(0, 0, size_).clone(),
-          reward_.slice(0, 0, size_).clone(),   next_obs_.slice(0, 0, size_).clone(),
-          mask_.slice(0, 0, size_).clone(),     torch::tensor({capacity_, size_, next_}, torch::kLong)};
+  // Each field is a tensor of its own over the first size_ rows of the buffer's memory (keeping
+  // that memory alive), not a copy: a checkpoint writes exactly these rows, as a clone would, with
+  // no second copy of a model pool of GBs beside the pool.
+  const auto rows = [&](const at::Tensor& t) {
+    return torch::from_blob(t.data_ptr(), {size_, t.size(1)}, [keep = t](void*) {}, t.options());
+  };
+  return {rows(obs_), rows(action_), rows(reward_), rows(next_obs_), rows(mask_),
+          torch::tensor({capacity_, size_, next_}, torch::kLong)};
 }
 
 void ReplayBuffer::restore(const State& s) {

@@ -59,7 +59,8 @@ class ReplayBuffer {
 
   // The buffer's contents for a checkpoint: the filled rows in storage order plus
   // meta = [capacity, size, next write position], so a reloaded buffer samples exactly what the
-  // original would have.
+  // original would have. state() shares the buffer's memory (no copy): its rows are the buffer's
+  // until the next push or restore, so save it (or clone it) before the buffer changes.
   struct State {
     at::Tensor obs, action, reward, next_obs, mask;  // [size, ...]
     at::Tensor meta;                                 // [3] int64

@@ -11,7 +11,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <ostream>
 #include <sstream>
+#include <streambuf>
 #include <vector>
 
 #include "ndrl/core/error.hpp"
@@ -79,9 +81,67 @@ std::string probe_directory(const fs::path& dir) {
 }
 
 
+// An output stream buffer over a file descriptor: 1 MiB buffered, larger writes passed straight
+// to write(2). error() is the errno of the first failed write (0 while none failed).
+class FdOutBuf : public std::streambuf {
+ public:
+  explicit FdOutBuf(int fd) : fd_(fd), buffer_(std::size_t{1} << 20) { setp(buffer_.data(), buffer_.data() + buffer_.size()); }
+  int error() const { return error_; }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (!drain()) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  std::streamsize xsputn(const char* data, std::streamsize n) override {
+    if (n < epptr() - pptr()) {
+      std::memcpy(pptr(), data, static_cast<std::size_t>(n));
+      pbump(static_cast<int>(n));
+      return n;
+    }
+    if (!drain() || !put(data, static_cast<std::size_t>(n))) return 0;
+    return n;
+  }
+  int sync() override { return drain() ? 0 : -1; }
+
+ private:
+  bool put(const char* data, std::size_t n) {
+    while (n > 0) {
+      const ssize_t done = ::write(fd_, data, n);
+      if (done < 0) {
+        if (errno == EINTR) continue;
+        error_ = errno;
+        return false;
+      }
+      data += done;
+      n -= static_cast<std::size_t>(done);
+    }
+    return true;
+  }
+  bool drain() {
+    if (error_ != 0) return false;
+    const bool ok = put(pbase(), static_cast<std::size_t>(pptr() - pbase()));
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+    return ok;
+  }
+
+  int fd_;
+  std::vector<char> buffer_;
+  int error_ = 0;
+};
+
+
 }  // namespace
 
 void write_file_atomic(const fs::path& path, std::string_view content) {
+  write_file_atomic(path, [&](std::ostream& out) { out.write(content.data(), static_cast<std::streamsize>(content.size())); });
+}
+
+void write_file_atomic(const fs::path& path, const std::function<void(std::ostream&)>& write) {
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
   // A SIGINT or SIGTERM from here on ends the process after the rename, not between a complete
   // temporary and its rename (which would leave the temporary and lose the write).
@@ -89,19 +149,26 @@ void write_file_atomic(const fs::path& path, std::string_view content) {
   const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw Error(ExitCode::failure, "cannot write '" + tmp.string() + "': " + std::strerror(errno));
-  std::size_t written = 0;
-  while (written < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string reason = std::strerror(errno);
+  const auto fail = [&](const std::string& what, const std::string& reason) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw Error(ExitCode::failure, "cannot " + what + " '" + tmp.string() + "': " + reason);
+  };
+  FdOutBuf buf(fd);
+  {
+    std::ostream out(&buf);
+    try {
+      write(out);
+    } catch (...) {
       ::close(fd);
       ::unlink(tmp.c_str());
-      throw Error(ExitCode::failure, "cannot write '" + tmp.string() + "': " + reason);
+      throw;
     }
-    written += static_cast<std::size_t>(n);
+    out.flush();
+    if (!out || buf.error() != 0) fail("write", std::strerror(buf.error() != 0 ? buf.error() : EIO));
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  if (::fsync(fd) != 0) fail("flush", std::strerror(errno));
+  if (::close(fd) != 0) {
     ::unlink(tmp.c_str());
     throw Error(ExitCode::failure, "cannot flush '" + tmp.string() + "': " + std::strerror(errno));
   }

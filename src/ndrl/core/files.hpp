@@ -4,6 +4,8 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
+#include <iosfwd>
 #include <string>
 #include <string_view>
 
@@ -11,6 +13,10 @@ namespace ndrl {
 
 // Writes to "<path>.tmp-<pid>", flushes it to disk, then renames it over `path`.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
+// The same, with the content streamed by `write` into the temporary as it is made, so that a
+// large file (a checkpoint of MBPO's model pool) is never held in memory whole. If `write`
+// throws, or the stream fails, the temporary is removed and `path` keeps its old content.
+void write_file_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
 
 // Output paths checked before any work, so a long run never fails at its first write. Each throws
 // BadInput "field '<flag>' = <path>: <what is allowed> (<reason>)".

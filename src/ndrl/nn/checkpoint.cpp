@@ -3,6 +3,7 @@
 #include <torch/torch.h>
 
 #include <cstring>
+#include <fstream>
 #include <sstream>
 
 #include "ndrl/core/error.hpp"
@@ -34,7 +35,7 @@ void Checkpoint::add(const std::string& name, double& value) { doubles_[name] = 
 void Checkpoint::add(const std::string& name, std::string& text) { texts_[name] = &text; }
 void Checkpoint::add_optional(const std::string& name, std::string& text) { optional_texts_[name] = &text; }
 
-std::string Checkpoint::to_bytes() const {
+void Checkpoint::write_to(std::ostream& out) const {
   torch::serialize::OutputArchive archive;
   for (const auto& [name, module] : modules_) {
     torch::serialize::OutputArchive sub;
@@ -53,14 +54,22 @@ std::string Checkpoint::to_bytes() const {
   for (const auto& [name, value] : doubles_) archive.write("tensor." + name, torch::tensor(*value, torch::kDouble));
   for (const auto& [name, text] : texts_) archive.write("tensor." + name, bytes_tensor(*text));
   for (const auto& [name, text] : optional_texts_) archive.write("tensor." + name, bytes_tensor(*text));
-  std::ostringstream out;
   archive.save_to(out);
+}
+
+std::string Checkpoint::to_bytes() const {
+  std::ostringstream out;
+  write_to(out);
   return out.str();
 }
 
 void Checkpoint::from_bytes(const std::string& bytes, const std::string& source) {
+  std::istringstream in(bytes);
+  read_from(in, source);
+}
+
+void Checkpoint::read_from(std::istream& in, const std::string& source) {
   try {
-    std::istringstream in(bytes);
     torch::serialize::InputArchive archive;
     archive.load_from(in);
     torch::NoGradGuard no_grad;
@@ -108,9 +117,18 @@ void Checkpoint::from_bytes(const std::string& bytes, const std::string& source)
   }
 }
 
-void Checkpoint::save(const std::filesystem::path& path) const { write_file_atomic(path, to_bytes()); }
+// Streamed to and from the file: the archive writes each tensor's storage as it goes and reads
+// each one when asked, so a checkpoint of MBPO's model pool (GBs) is never held whole in memory
+// beside the tensors it holds.
+void Checkpoint::save(const std::filesystem::path& path) const {
+  write_file_atomic(path, [this](std::ostream& out) { write_to(out); });
+}
 
-void Checkpoint::load(const std::filesystem::path& path) { from_bytes(read_file(path), path.string()); }
+void Checkpoint::load(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw BadInput("file '" + path.string() + "' cannot be read");
+  read_from(in, path.string());
+}
 
 at::Tensor bytes_tensor(const std::string& text) {
   auto t = torch::empty({static_cast<std::int64_t>(text.size())}, torch::kUInt8);

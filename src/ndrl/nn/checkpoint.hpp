@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <iosfwd>
 #include <map>
 #include <string>
 
@@ -35,10 +36,14 @@ class Checkpoint {
   // A text that files of older builds lack: restored when the file has it, else left as it is.
   void add_optional(const std::string& name, std::string& text);
 
+  // save and load stream the file (atomically written); to_bytes and from_bytes hold it in memory.
   void save(const std::filesystem::path& path) const;
   void load(const std::filesystem::path& path);
   std::string to_bytes() const;
   void from_bytes(const std::string& bytes, const std::string& source = "<memory>");
+  void write_to(std::ostream& out) const;
+  // BadInput naming `source` if the stream is truncated, corrupt or lacks an entry.
+  void read_from(std::istream& in, const std::string& source);
 
  private:
   std::map<std::string, torch::nn::Module*> modules_;
