@@ -80,7 +80,6 @@ std::string probe_directory(const fs::path& dir) {
   return "";
 }
 
-
 // An output stream buffer over a file descriptor: 1 MiB buffered, larger writes passed straight
 // to write(2). error() is the errno of the first failed write (0 while none failed).
 class FdOutBuf : public std::streambuf {
@@ -134,7 +133,6 @@ class FdOutBuf : public std::streambuf {
   int error_ = 0;
 };
 
-
 }  // namespace
 
 void write_file_atomic(const fs::path& path, std::string_view content) {
@@ -149,10 +147,10 @@ void write_file_atomic(const fs::path& path, const std::function<void(std::ostre
   const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw Error(ExitCode::failure, "cannot write '" + tmp.string() + "': " + std::strerror(errno));
-  const auto fail = [&](const std::string& what, const std::string& reason) {
+  // On any failure: the temporary goes, and `path` keeps its old content.
+  const auto discard = [&] {
     ::close(fd);
     ::unlink(tmp.c_str());
-    throw Error(ExitCode::failure, "cannot " + what + " '" + tmp.string() + "': " + reason);
   };
   FdOutBuf buf(fd);
   {
@@ -160,17 +158,25 @@ void write_file_atomic(const fs::path& path, const std::function<void(std::ostre
     try {
       write(out);
     } catch (...) {
-      ::close(fd);
-      ::unlink(tmp.c_str());
+      discard();
       throw;
     }
     out.flush();
-    if (!out || buf.error() != 0) fail("write", std::strerror(buf.error() != 0 ? buf.error() : EIO));
+    if (!out || buf.error() != 0) {
+      const std::string reason = std::strerror(buf.error() != 0 ? buf.error() : EIO);
+      discard();
+      throw Error(ExitCode::failure, "cannot write '" + tmp.string() + "': " + reason);
+    }
   }
-  if (::fsync(fd) != 0) fail("flush", std::strerror(errno));
+  if (::fsync(fd) != 0) {
+    const std::string reason = std::strerror(errno);
+    discard();
+    throw Error(ExitCode::failure, "cannot flush '" + tmp.string() + "': " + reason);
+  }
   if (::close(fd) != 0) {
+    const std::string reason = std::strerror(errno);
     ::unlink(tmp.c_str());
-    throw Error(ExitCode::failure, "cannot flush '" + tmp.string() + "': " + std::strerror(errno));
+    throw Error(ExitCode::failure, "cannot flush '" + tmp.string() + "': " + reason);
   }
   kill_here_if_asked(path);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
