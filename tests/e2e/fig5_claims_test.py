@@ -59,6 +59,9 @@ STARTS = {("walker2d", "lsde"): [(2, "no"), (1, "no")],
 PEAK_RSS = {("hopper-no-pos", "mbpo"): 3000.0, ("hopper-no-pos", "sac"): 500.0, ("hopper-no-pos", "sde"): 1000.0,
             ("hopper-no-pos", "lsde"): 1200.0, ("walker2d", "mbpo"): 1500.0, ("walker2d", "lsde"): 900.0,
             ("hopper", "mbpo"): 2000.0}
+# MBPO's rollout horizon per epoch, with rollout_batch 10: each rollout pushes 10 x horizon rows
+# unless one ended early, as seed 1's last rollout does (25 of 30)
+ROLLOUTS = {("hopper-no-pos", "mbpo"): (1, 2, 3, 3)}
 # energy distance at 20, 60 and 100% of the window
 ENERGY = {("hopper", "sde"): (0.1, 0.1, 0.1), ("hopper", "ode"): (0.3, 0.3, 0.3),
           ("hopper-no-pos", "lsde"): (0.1, 0.2, 0.3), ("hopper-no-pos", "sde"): (0.2, 0.1, 0.4)}
@@ -105,7 +108,11 @@ EXPECTED = {
     "hopper no-pos: L-SDE is the best-performing method": ("holds", ["final return L-SDE 810, SAC 400, N-SDE 250, MBPO 45"]),
     "hopper no-pos: MBPO ends below the SDE planners": ("holds", ["MBPO 45 vs N-SDE 250", "MBPO 45 vs L-SDE 810"]),
     # MBPO's final 45 is below the best first evaluation (L-SDE's 210)
-    "hopper no-pos: MBPO fails completely": ("holds", ["MBPO 150 at 5,000 and 45 at 20,000", "best first evaluation 210 (L-SDE)"]),
+    # two seeds x three epochs of horizon 2 or 3 x two rollouts: 12, of which seed 1's last ended early
+    "hopper no-pos: MBPO fails completely": (
+        "holds", ["MBPO 150 at 5,000 and 45 at 20,000", "best first evaluation 210 (L-SDE)",
+                  "mbpo.pomdp_termination never; never is the code's rule",
+                  "rows ended before the horizon in 1 of 12 rollouts of horizon 2 or more"]),
     "hopper no-pos: L-SDE's predicted observations match": ("undecided (lower at some fractions only)", []),
     "hopper no-pos: wall time": ("undecided (runs of different thread counts or CPUs)",
                                  ["runs of different thread counts",
@@ -188,9 +195,10 @@ def make_run(path, folder, method, seed, curve):
     density = "env_options:\n  fluid_density: 1\n" if folder.startswith("hopper") else ""
     base, _, precision = method.partition("@")
     planning = f"planning:\n  population: 1700\n  precision: {precision}\n" if precision else ""
+    mbpo = "mbpo:\n  rollout_batch: 10\n" if (folder, method) in ROLLOUTS else ""
     write(os.path.join(path, "config.yaml"),
           f"experiment: mujoco-planning\nmethod: {base}\nenv: {ENV[folder]}\n{density}seed: {seed}\n"
-          f"epochs: 4\nepoch_length: 5000\n{planning}")
+          f"epochs: 4\nepoch_length: 5000\n{planning}{mbpo}")
     short = folder == "hopper-no-pos" and method == "mbpo"
     write(os.path.join(path, "eval.csv"), "env_steps,episode,return,length,seed\n" + "".join(
         f"{s},{e},{r + (-5 if e == 0 else 5)},{20 if short else 100},{seed}\n"
@@ -205,6 +213,12 @@ def make_run(path, folder, method, seed, curve):
     if (folder, method) in PEAK_RSS:
         metrics += "".join(f"{s},time,peak_rss_mib,{PEAK_RSS[(folder, method)] * (i + 1) / len(curve)}\n"
                            for i, s in enumerate(STEPS[:len(curve)]))  # the peak grows to its value
+    if (folder, method) in ROLLOUTS:  # two rollouts an epoch, before the epoch's horizon row
+        for i, (s, h) in enumerate(zip(STEPS[:len(curve)], ROLLOUTS[(folder, method)])):
+            ended = seed == 1 and i == len(curve) - 1
+            metrics += (f"{s - 2500},mbpo,rollout_transitions,{10 * h}\n"
+                        f"{s - 250},mbpo,rollout_transitions,{10 * h - (5 if ended else 0)}\n"
+                        f"{s},mbpo,rollout_horizon,{h}\n")
     write(os.path.join(path, "metrics.csv"), metrics)
     starts = STARTS.get((folder, method), [(THREADS.get((folder, method), 1), "no")])
     legacy = any(resumed is None for _, resumed in starts)

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "ndrl/core/config.hpp"
 #include "ndrl/core/files.hpp"
@@ -152,6 +153,33 @@ TEST(CheckpointFormat, AnUnknownFormatIsRefusedWithOneLine) {
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;
   }
   fs::remove_all(path);
+}
+
+// mujoco-pipeline.md §9.3 and difference 21: MBPO's rollouts never terminate in a POMDP variant
+// by default (the code's rule), and mbpo.pomdp_termination: observable applies the env's rules
+// to what is observed. A healthy reset row and the same row with z = 0.5 (below the hopper's
+// 0.7) ask the run state's task functions, on hopper no-vel (z observed) and on the full hopper.
+TEST(MbpoTermination, PomdpRolloutsEndOnlyWhenTheConfigAsksAndFullEnvsAlways) {
+  const auto terminated_rows = [](const std::string& env, const std::string& rule) {
+    std::string yaml = "{method: mbpo, env: {name: " + env + ", fluid_density: 1}, seed: 1, sac: {batch: 16, hidden: 16}," +
+                       " ens: {hidden: [16, 16], weight_decay: [0.0001, 0.0001, 0.0001]}";
+    if (!rule.empty()) yaml += ", mbpo: {pomdp_termination: " + rule + "}";
+    const auto c = experiments::resolve_mujoco_planning_config(YAML::Load(yaml + "}"));
+    RunState s(c);
+    const int z = s.spec.obs_index_of(1);
+    EXPECT_GE(z, 0) << env;
+    const auto healthy = torch::tensor(s.env->reset(), torch::kFloat);
+    auto fallen = healthy.clone();
+    fallen[z] = 0.5;
+    const auto t = s.task.terminated(torch::stack({healthy, fallen}));
+    return std::vector<bool>{t[0].item<bool>(), t[1].item<bool>()};
+  };
+  const std::vector<bool> none{false, false}, fallen_only{false, true};
+  EXPECT_EQ(terminated_rows("hopper-gauss-wind-no-vel", ""), none);  // the default: never
+  EXPECT_EQ(terminated_rows("hopper-gauss-wind-no-vel", "never"), none);
+  EXPECT_EQ(terminated_rows("hopper-gauss-wind-no-vel", "observable"), fallen_only);
+  EXPECT_EQ(terminated_rows("hopper-gauss-wind", ""), fallen_only);
+  EXPECT_EQ(terminated_rows("hopper-gauss-wind", "observable"), fallen_only);
 }
 
 }  // namespace

@@ -23,6 +23,7 @@ eval.csv yet is only listed as missing, so `ndrl plot results/sweeps/fig5-tier*/
 the tiers together. Claims about asymptotic returns stay "undecided" below the paper's 500k env
 steps.
 """
+import bisect
 from collections import defaultdict
 import math
 import os
@@ -216,11 +217,22 @@ class Run:
                     self.threads.add(int(r["threads"]))
                 if r.get("cpu"):
                     self.cpus.add(r["cpu"])
+        # MBPO's model rollouts (mujoco-pipeline.md §9.2-§9.3): the transitions each one pushed
+        # (metrics.csv, at the env step it ran) and each epoch's horizon (at the epoch's end), the
+        # start states per rollout and the termination rule of POMDP variants from the config.
+        mbpo = cfg.get("mbpo") if isinstance(cfg.get("mbpo"), dict) else {}
+        self.rollout_batch = int(mbpo.get("rollout_batch", 100000))
+        self.pomdp_termination = str(mbpo.get("pomdp_termination", "never"))
+        self.rollouts, self.horizons = [], {}
         path_m = os.path.join(path, "metrics.csv")
         if os.path.exists(path_m):
             epoch_s, stepping = {}, {}
             for r in read_csv(path_m):
-                if r["phase"] == "time" and r["metric"] == "epoch_seconds":
+                if r["phase"] == "mbpo" and r["metric"] == "rollout_transitions":
+                    self.rollouts.append((int(r["step"]), float(r["value"])))
+                elif r["phase"] == "mbpo" and r["metric"] == "rollout_horizon":
+                    self.horizons[int(r["step"])] = int(float(r["value"]))
+                elif r["phase"] == "time" and r["metric"] == "epoch_seconds":
                     epoch_s[int(r["step"])] = float(r["value"])
                 elif r["phase"] == "time" and r["metric"] == "seconds_per_1000_steps":
                     stepping[int(r["step"])] = float(r["value"])
@@ -233,6 +245,20 @@ class Run:
             self.seconds["stepping"] = st[1:] if len(st) > 1 else st
         path_p = os.path.join(path, "predictions.csv")
         self.predictions = read_csv(path_p) if os.path.exists(path_p) else None
+
+    def rollout_ends(self):
+        """(rollouts of horizon 2 or more, those of them in which some row terminated before the
+        horizon): a rollout that ran to the horizon with every row pushed rollout_batch x horizon
+        transitions. A rollout belongs to the epoch whose end is the first at or after its step."""
+        ends = sorted(self.horizons)
+        longer = ended = 0
+        for step, transitions in self.rollouts:
+            i = bisect.bisect_left(ends, step)
+            if i == len(ends) or self.horizons[ends[i]] < 2:
+                continue
+            longer += 1
+            ended += transitions < self.rollout_batch * self.horizons[ends[i]]
+        return longer, ended
 
     def energy(self):
         """fraction of the window -> energy distance between predicted and real observations."""
@@ -900,11 +926,22 @@ def claims_of(groups, run_dirs):
         final = {m: s.groups[m].per_seed(steps)[:, -1].mean() for m in methods}
         lengths = [r.lengths[steps[-1]] for r in s.groups["mbpo"].runs]
         bar = max(first.values())
+        # The paper's explanation (§14 item 5): termination in a partially observed task. Which
+        # rule the runs' rollouts followed, and whether any rollout row ended before the horizon.
+        runs = s.groups["mbpo"].runs
+        ends = [r.rollout_ends() for r in runs if r.rollouts]
+        rollouts = ""
+        if ends:
+            rules = sorted({r.pomdp_termination for r in runs if r.rollouts})
+            longer, ended = sum(e[0] for e in ends), sum(e[1] for e in ends)
+            rollouts = (f"; its model rollouts (mbpo.pomdp_termination {', '.join(rules)}; never is the code's rule, "
+                        "§9.3): " + (f"rows ended before the horizon in {ended} of {longer} rollouts of horizon 2 or "
+                                     "more" if longer else "no rollout of horizon 2 or more"))
         claims.check(claim, bool(final["mbpo"] <= bar),
                      f"{s.budget(methods, steps)}: MBPO {first['mbpo']:.0f} at {steps[0]:,} and {final['mbpo']:.0f} at "
                      f"{steps[-1]:,} (mean episode length {np.mean(lengths):.0f}); best first evaluation {bar:.0f} "
                      f"({NAMES.get(max(first, key=first.get))}); final returns " +
-                     ", ".join(f"{NAMES.get(m, m)} {final[m]:.0f}" for m in methods))
+                     ", ".join(f"{NAMES.get(m, m)} {final[m]:.0f}" for m in methods) + rollouts)
 
     # Appendix B (§14 item 6): energy distances of the predictions
     for name, pairs in (("hopper", (("sde", "ode"), ("lsde", "lode"))), ("hopper no-pos", (("lsde", "sde"),)),

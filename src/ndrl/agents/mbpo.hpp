@@ -32,6 +32,12 @@ struct MbpoConfig {
   std::int64_t env_pool_capacity = 1000000;
   int retain_epochs = 1;          // model pool = h x rollout_batch x (epoch_length / retrain_every) x this
   bool truncation_is_terminal = true;  // the code's env pool stores done = terminated or truncated (quirk)
+  // Termination of the rollouts in POMDP variants (spec §9.3 and difference 21): never, as the
+  // code runs it (no rollout row of a no-pos or no-vel env ever ends), or observable: the env's
+  // rules on whichever of z, the angle and the state range are observed (all of them in no-vel,
+  // the state range's velocities alone in no-pos). Envs with every dimension observed terminate
+  // by the env's rules either way.
+  envs::PomdpTermination pomdp_termination = envs::PomdpTermination::never;
 
   template <class V>
   void fields(V& v) {
@@ -48,6 +54,7 @@ struct MbpoConfig {
     v("env_pool_capacity", env_pool_capacity);
     v("retain_epochs", retain_epochs);
     v("truncation_is_terminal", truncation_is_terminal);
+    v("pomdp_termination", pomdp_termination);
   }
   void validate(const std::string& prefix) const;
 };

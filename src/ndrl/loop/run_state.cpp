@@ -52,7 +52,7 @@ RunState::RunState(const MujocoPlanningConfig& c)
       model_val(c.model_buffer_capacity, c.fit.data.window, spec.obs_dim, spec.act_dim),
       replay(c.mbpo_method() ? c.mbpo.env_pool_capacity : c.sac.buffer_capacity, spec.obs_dim, spec.act_dim),
       agent(agents::SacDims::from_env(spec), c.sac, Rng::derive_seed(seed, "sac.init")),
-      task(spec, envs::TaskOptions{}) {
+      task(spec, envs::TaskOptions{envs::RewardFeature::faithful, c.mbpo.pomdp_termination}) {
   if (c.method != Method::sac) models = std::make_unique<train::FittedModels>(c.fit, spec);
   if (c.planning_model()) planner = std::make_unique<agents::MpcPlanner>(c.planning, spec);
 }
