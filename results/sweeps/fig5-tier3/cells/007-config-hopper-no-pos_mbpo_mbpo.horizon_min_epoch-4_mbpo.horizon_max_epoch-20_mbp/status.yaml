@@ -1,0 +1,20 @@
+# What this run's process last said of itself; `ndrl status DIR` reads it.
+experiment: mujoco-planning
+config: /root/.local/state/ndrl/sweeps/fig5-tier3/configs/hopper-no-pos/mbpo.yaml
+seed: 1
+state: finished
+pid: 2817
+host: vm
+started_utc: 2026-12-25T12:36:14Z
+updated_utc: 2026-12-25T15:17:15Z
+updated_unix: 1798211835
+run_unit: epoch
+run_total: 20
+run_done: 20
+run_rate_per_s: 0.00052300744492792233
+run_eta_s: 0
+run_eta_estimate: false
+run_unit_growth_s: 219.52201109449962
+env_steps: 100000
+last_eval_return: 0.18829101725305911
+last_eval_env_steps: 100000
