@@ -1,6 +1,6 @@
 format: 2
-epochs_done: 8
-state: state-8.pt
-models: models-8.pt
+epochs_done: 20
+state: state-20.pt
+models: models-20.pt
 model_pool: true
-phase: running
+phase: done
